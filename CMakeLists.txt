@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(hatch VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HATCH_BUILD_TESTS "Build the tests (default: when top-level)" ${PROJECT_IS_TOP_LEVEL})
+option(HATCH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+
+# Dependencies: Debian packages only (../shared/DEPENDENCIES.md for the pitfalls).
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(nanoflann 1.4 REQUIRED CONFIG)
+find_package(OpenMesh REQUIRED CONFIG)        # no version file ships
+find_package(OpenSubdiv REQUIRED MODULE)      # our cmake/FindOpenSubdiv.cmake, never the broken config
+find_package(OpenMP REQUIRED)
+find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
+
+add_library(hatch_warnings INTERFACE)
+target_compile_options(hatch_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# hatch_module(<name> SOURCES ... DEPS ...): one static library per pipeline stage.
+function(hatch_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(hatch_${name} STATIC ${M_SOURCES})
+  target_include_directories(hatch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(hatch_${name} PUBLIC Eigen3::Eigen ${M_DEPS} PRIVATE hatch_warnings)
+  set_target_properties(hatch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render)
+foreach(m IN LISTS HATCH_MODULES)
+  add_subdirectory(src/${m})
+endforeach()
+
+add_library(hatch_all INTERFACE)
+target_link_libraries(hatch_all INTERFACE hatch_render)
+add_library(hatch::core ALIAS hatch_all)
+
+add_executable(hatch app/main.cpp)
+target_link_libraries(hatch PRIVATE hatch::core CLI11::CLI11 hatch_warnings)
+target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")
+
+if(HATCH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HATCH_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

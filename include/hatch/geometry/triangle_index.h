@@ -1,0 +1,44 @@
+#pragma once
+// Exact closest-point queries against the triangles of a soup (a BVH over the
+// triangles). Correct for soups, non-manifold input and points near sharp edges.
+
+#include <memory>
+#include <vector>
+
+#include "hatch/core/types.h"
+
+namespace hatch {
+
+struct SurfacePoint {
+  Vec3 position = Vec3::Zero();  // closest point on the surface, model coordinates
+  int triangle = -1;             // index into soup.triangles
+  Vec3 barycentric = Vec3::Zero();
+  double distance = 0.0;         // |query - position|
+};
+
+// Closest point to p on triangle (a, b, c): Ericson, Real-Time Collision Detection 5.1.5.
+// Returns the point; `bary` receives its barycentric coordinates.
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary = nullptr);
+
+class TriangleIndex {
+ public:
+  // Keeps a copy of the triangle corners. Degenerate triangles are allowed (closest
+  // point still exact). Empty soups give an index whose queries return triangle -1.
+  explicit TriangleIndex(const TriangleSoup& soup);
+  ~TriangleIndex();
+  TriangleIndex(TriangleIndex&&) noexcept;
+  TriangleIndex& operator=(TriangleIndex&&) noexcept;
+
+  // Exact closest point over all triangles. Ties are broken by the lowest triangle
+  // index so the answer does not depend on traversal order. Thread-safe (const).
+  SurfacePoint closest(const Vec3& p) const;
+  // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate).
+  Vec3 normal(int t) const;
+  size_t size() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hatch

@@ -1,0 +1,53 @@
+#pragma once
+// The illustration (paper section 4, "Constructing cross field" and "Surface art
+// style rules", and past it): direction and cross fields, tone levels, visibility
+// against the depth buffer, strokes, in drawing coordinates.
+
+#include <optional>
+
+#include "hatch/core/json.h"
+#include "hatch/core/types.h"
+#include "hatch/draw/drawing.h"
+#include "hatch/sph/particles.h"
+#include "hatch/view/camera.h"
+#include "hatch/view/depth_buffer.h"
+
+namespace hatch {
+
+class TriangleIndex;
+
+enum class StrokeStyle { Paper, Lines };
+enum class NormalSource { Triangle, Sph };
+
+struct IllustrationParams {
+  // Tone (paper: d_i = -<d_view, n_T>, thresholds theta1 > theta2)
+  double theta1 = 0.8;            // d > theta1: highlight, no ink
+  double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
+  double silhouetteBand = 0.12;   // 0 < d < band: silhouette (both fields, thick)
+  std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
+  NormalSource normals = NormalSource::Triangle;
+  StrokeStyle style = StrokeStyle::Lines;
+  // Every length below is in millimetres on the paper; illustrate() multiplies by
+  // `unitsPerMm` (drawing units per millimetre, set by render() from the page).
+  double unitsPerMm = 1.0;
+  double penWidth = 0.35;         // hatch and cross pens
+  double silhouetteWidth = 0.8;   // the thick strokes (PDF/PNG real width)
+  int silhouettePasses = 3;       // SVG: parallel offset passes for the thick strokes
+  // Paper style
+  double segmentLength = 2.0;
+  // Lines style
+  double spacing = 1.2;           // d_sep in midtones; shadows use spacing / 2 (and cross)
+  double testRatio = 0.5;         // d_test = testRatio x d_sep
+  double minLength = 1.5;         // no line shorter than this
+  double depthTolerance = -1;     // model units; < 0: automatic
+};
+
+struct Illustration {
+  Layer hatch, cross, silhouette;
+  Json stats = Json::object();    // counts the stage wants in --stats
+};
+
+Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
+                        const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params);
+
+}  // namespace hatch

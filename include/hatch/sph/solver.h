@@ -1,0 +1,66 @@
+#pragma once
+// Weakly compressible SPH of an inviscid fluid on the surface (paper section 3.1,
+// equations 3 to 6, with XSPH) and collision with the triangles (section 4).
+
+#include <functional>
+#include <memory>
+
+#include "hatch/core/types.h"
+#include "hatch/sph/particles.h"
+
+namespace hatch {
+
+class TriangleIndex;
+
+enum class KernelType { M5, Liu };
+enum class FieldSource { Sph, Projected, Curvature };
+
+struct SphParams {
+  int steps = 20;               // solver steps (paper: "a few time steps")
+  double dt = -1.0;             // seconds; < 0: CFL, 0.25 h / c
+  double soundSpeed = -1.0;     // c, model units / s; < 0: 10 x the expected max speed
+  double rho0 = 1.0;            // reference density
+  double smoothing = 1.3;       // h / particle spacing
+  double xsph = 0.5;            // XSPH epsilon
+  double gravity = 1.0;         // |g| relative to the bounding-box diagonal per s^2
+  Vec3 gravityDirection = Vec3(0, 0, -1);  // unit, model coords: set to the view direction
+  KernelType kernel = KernelType::M5;
+  bool sphNormals = false;      // also compute eq. (7)
+};
+
+struct SphReport {
+  int steps = 0;
+  double dt = 0, soundSpeed = 0, smoothingLength = 0;
+  double maxDensityError = 0;   // max |rho - rho0| / rho0 at the end
+  bool sloshing = false;        // the flow turned away from the projected gravity
+  double seconds_neighbours = 0, seconds_forces = 0, seconds_collision = 0;
+  int neighbourRebuilds = 0;
+};
+
+class SphSolver {
+ public:
+  // Takes the seeded particles; the surface must outlive the solver.
+  SphSolver(ParticleSet particles, const TriangleIndex& surface, const SphParams& params);
+  ~SphSolver();
+
+  // One explicit Euler step: continuity (3), EOS (4), pressure + gravity (5),
+  // velocity (6), XSPH, advection, collision. Throws Error(Runtime) on blow-up.
+  void step();
+  // `params.steps` steps; calls `onStep(k)` after step k (1-based) if given.
+  void run(const std::function<void(int)>& onStep = {});
+
+  const ParticleSet& particles() const;
+  SphReport report() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The honest baselines (no simulation): velocity replaced by the field.
+// Projected gravity g - (g.n) n at each particle.
+void projectedGravityField(ParticleSet& particles, const Vec3& gravityDirection);
+// Principal curvature directions (max curvature) on the welded mesh; for manifold input.
+void curvatureField(ParticleSet& particles, const TriangleSoup& soup);
+
+}  // namespace hatch

@@ -1,0 +1,1 @@
+hatch_module(core SOURCES error.cpp json.cpp)

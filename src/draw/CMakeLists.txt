@@ -1,0 +1,1 @@
+hatch_module(draw SOURCES drawing.cpp paths.cpp DEPS hatch_core)

@@ -1,0 +1,26 @@
+#include "hatch/draw/drawing.h"
+
+#include "hatch/core/error.h"
+
+namespace hatch {
+
+std::string layerLabel(const Layer& layer) { return std::to_string(layer.pen) + " " + layer.name; }
+
+Layer makeLayer(LayerRole role, double width) {
+  static const char* names[] = {"", "outline", "hatch", "cross", "silhouette"};
+  Layer layer;
+  layer.role = role;
+  layer.pen = static_cast<int>(role);
+  layer.name = names[layer.pen];
+  layer.width = width;
+  return layer;
+}
+
+double inchesPerUnit(const std::string& unit) {
+  if (unit == "px") return 1.0 / 96.0;
+  if (unit == "mm") return 1.0 / 25.4;
+  if (unit == "in") return 1.0;
+  throw Error(Error::Kind::Usage, "", "unknown page unit '" + unit + "' (use mm, in or px)");
+}
+
+}  // namespace hatch
