@@ -36,7 +36,9 @@ endfunction()
 
 set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render)
 foreach(m IN LISTS HATCH_MODULES)
-  add_subdirectory(src/${m})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)  # guard while stages are being written
+    add_subdirectory(src/${m})
+  endif()
 endforeach()
 
 add_library(hatch_all INTERFACE)

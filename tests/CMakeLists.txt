@@ -3,17 +3,19 @@ include(GoogleTest)
 
 # Shared test support: the mesh suite (generated fixtures + shipped models).
 add_library(hatch_test_support STATIC support/mesh_suite.cpp)
-target_link_libraries(hatch_test_support PUBLIC hatch::core GTest::gtest)
+target_link_libraries(hatch_test_support PUBLIC hatch_mesh GTest::gtest)
 target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hatch_test_support PUBLIC
   HATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   HATCH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   HATCH_BINARY="$<TARGET_FILE:hatch>")
 
-# hatch_test(<name> <sources...>): one GoogleTest executable, registered with ctest.
+# hatch_test(<name> SOURCES <files...> LIBS <targets...>): one GoogleTest executable,
+# registered with ctest, linked to the stage libraries it tests.
 function(hatch_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hatch_test_support GTest::gtest_main hatch_warnings)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} hatch_test_support GTest::gtest_main hatch_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endfunction()
 
