@@ -45,7 +45,7 @@ add_library(hatch_all INTERFACE)
 target_link_libraries(hatch_all INTERFACE hatch_render)
 add_library(hatch::core ALIAS hatch_all)
 
-add_executable(hatch app/main.cpp)
+add_executable(hatch app/main.cpp app/options.cpp)
 target_link_libraries(hatch PRIVATE hatch::core CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")
 

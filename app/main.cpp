@@ -1,0 +1,85 @@
+// hatch: the command line. Parse into RenderParams, validate, call hatch::render,
+// write, map errors to exit codes (0 success, 1 runtime failure, 2 bad usage).
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "hatch/core/error.h"
+#include "hatch/output/write.h"
+#include "hatch/render.h"
+#include "options.h"
+
+namespace {
+
+constexpr int kExitOk = 0, kExitRuntime = 1, kExitUsage = 2;
+
+class StderrLogger : public hatch::Logger {
+ public:
+  explicit StderrLogger(bool verbose) : verbose_(verbose) {}
+  void info(const std::string& m) override {
+    if (verbose_) std::cerr << "hatch: " << m << "\n";
+  }
+  void warn(const std::string& m) override { std::cerr << "hatch: warning: " << m << "\n"; }
+
+ private:
+  bool verbose_;
+};
+
+// out.svg, step 10 -> out-0010.svg
+std::string framePath(const std::string& out, int step) {
+  std::filesystem::path p(out);
+  char num[16];
+  std::snprintf(num, sizeof num, "-%04d", step);
+  return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
+}
+
+std::string commandLine(int argc, char** argv) {
+  std::string line = "hatch";
+  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
+  return line;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CliOptions opt;
+  CLI::App app{"hatch: pen-and-ink hatching of 3D triangle models (SVG for plotters, PDF, PNG)"};
+  defineOptions(app, opt);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    std::cout << app.help();
+    return kExitOk;
+  } catch (const CLI::CallForVersion& e) {
+    std::cout << e.what() << "\n";
+    return kExitOk;
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "hatch: " << e.what() << " (see hatch --help)\n";
+    return kExitUsage;
+  }
+  StderrLogger log(opt.verbose);
+  try {
+    hatch::RenderParams params = toRenderParams(opt);
+    params.title = std::filesystem::path(opt.model).filename().string();
+    params.description = commandLine(argc, argv);
+    hatch::OutputOptions out;
+    out.dpi = opt.dpi;
+    if (opt.cameraOut == opt.output) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
+    hatch::outputFormatFor(opt.output);  // an unknown extension fails before any work
+    auto onFrame = [&](int step, const hatch::Drawing& d) { hatch::writeDrawing(d, framePath(opt.output, step), out); };
+    hatch::RenderResult result = hatch::render(opt.model, params, &log, onFrame);
+    hatch::writeDrawing(result.drawing, opt.output, out);
+    if (!opt.cameraOut.empty()) hatch::writeFileAtomic(opt.cameraOut, hatch::cameraJson(result.camera) + "\n");
+    if (opt.stats) std::cout << result.stats.dump() << "\n";
+    return kExitOk;
+  } catch (const hatch::Error& e) {
+    std::cerr << "hatch: " << e.what() << "\n";
+    return e.kind() == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
+  } catch (const std::exception& e) {
+    std::cerr << "hatch: " << opt.model << ": " << e.what() << "\n";
+    return kExitRuntime;
+  }
+}

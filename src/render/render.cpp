@@ -1,0 +1,216 @@
+// hatch::render: the whole pipeline, one stage per call, top to bottom.
+//   load mesh -> seed particles -> run SPH -> build fields -> classify tone ->
+//   visibility -> strokes -> order paths -> drawing
+
+#include "hatch/render.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "hatch/core/error.h"
+#include "hatch/geometry/triangle_index.h"
+#include "hatch/mesh/load.h"
+#include "hatch/mesh/weld.h"
+#include "hatch/view/depth_buffer.h"
+
+namespace hatch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Wall time per stage, in seconds, gathered into the --stats "seconds" object.
+class StageTimer {
+ public:
+  explicit StageTimer(Json& out) : out_(out), start_(Clock::now()) {}
+  void lap(const char* stage) {
+    auto now = Clock::now();
+    out_[stage] = std::chrono::duration<double>(now - start_).count();
+    start_ = now;
+  }
+
+ private:
+  Json& out_;
+  Clock::time_point start_;
+};
+
+void validate(const RenderParams& p) {
+  auto usage = [](const std::string& why) { throw Error(Error::Kind::Usage, "", why); };
+  if (!(p.page.width > 0 && p.page.height > 0)) usage("--size: width and height must be positive");
+  inchesPerUnit(p.page.unit);  // throws on an unknown unit
+  if (p.threads < 0) usage("--threads must be >= 0");
+  if (p.frames < 0) usage("--frames must be >= 0");
+  if (p.seed.particles < 1) usage("--particles must be >= 1");
+  if (p.sph.steps < 0) usage("--steps must be >= 0");
+  if (!(p.illustration.theta1 > p.illustration.theta2)) usage("--theta1 must be greater than --theta2");
+  if (!(p.illustration.theta2 > 0 && p.illustration.theta1 <= 1)) usage("thresholds must lie in (0, 1]");
+  if (p.illustration.silhouettePasses < 1) usage("--silhouette-passes must be >= 1");
+  if (p.minStroke < 0) usage("--min-stroke must be >= 0");
+}
+
+// Drawing units per millimetre of paper.
+double unitsPerMm(const PageParams& page) { return 1.0 / (25.4 * inchesPerUnit(page.unit)); }
+
+// Depth buffer resolution: the longer page side gets at least 2048 pixels, and never
+// fewer pixels than the page has at 96 dpi.
+double depthPixelsPerUnit(const PageParams& page) {
+  double atScreen = 96.0 * inchesPerUnit(page.unit);
+  return std::max(2048.0 / std::max(page.width, page.height), atScreen);
+}
+
+bool wanted(const RenderParams& p, LayerRole role) {
+  return std::find(p.layers.begin(), p.layers.end(), role) != p.layers.end();
+}
+
+// Everything the drawing needs that does not change while the solver runs.
+struct Scene {
+  TriangleSoup soup;
+  Camera camera;
+  DepthBuffer depth;
+  TriangleIndex surface;
+  Layer outline;
+};
+
+Json pathJson(const PathStats& s) {
+  Json j = Json::object();
+  j["strokes"] = s.strokes;
+  j["ink"] = s.ink;
+  j["travel"] = s.travel;
+  return j;
+}
+
+// Strokes -> the drawing: layers picked, merged, short fragments dropped, ordered.
+Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Json* stats) {
+  Drawing drawing;
+  drawing.width = p.page.width;
+  drawing.height = p.page.height;
+  drawing.unit = p.page.unit;
+  drawing.title = p.title;
+  drawing.description = p.description;
+  PathParams paths;
+  paths.minLength = p.minStroke * unitsPerMm(p.page);
+  paths.mergeTolerance = 0.05 * unitsPerMm(p.page);
+  Layer* layers[] = {nullptr, nullptr, &ill.hatch, &ill.cross, &ill.silhouette};
+  Layer outline = scene.outline;
+  layers[1] = &outline;
+  Json perLayer = Json::object();
+  for (int pen = 1; pen <= 4; ++pen) {
+    Layer& layer = *layers[pen];
+    if (!wanted(p, static_cast<LayerRole>(pen))) continue;
+    Json j = Json::object();
+    j["before"] = pathJson(measurePaths(layer));
+    optimizePaths(layer, paths);
+    j["after"] = pathJson(measurePaths(layer));
+    perLayer[layer.name] = j;
+    drawing.layers.push_back(std::move(layer));
+  }
+  if (stats) {
+    (*stats)["layers"] = perLayer;
+    (*stats)["illustration"] = ill.stats;
+  }
+  return drawing;
+}
+
+Illustration illustrateScene(const RenderParams& p, const Scene& scene, const ParticleSet& particles) {
+  IllustrationParams ip = p.illustration;
+  ip.unitsPerMm = unitsPerMm(p.page);
+  return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, ip);
+}
+
+// The direction field: the SPH flow (paper section 3.1) or one of the baselines.
+ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet particles, Json& stats,
+                         const std::function<void(int, const Drawing&)>& onFrame) {
+  SphParams sph = p.sph;
+  sph.gravityDirection = scene.camera.forward;  // gravity along the view (paper, section 5)
+  sph.sphNormals = sph.sphNormals || p.illustration.normals == NormalSource::Sph;
+  if (p.field == FieldSource::Projected) {
+    projectedGravityField(particles, sph.gravityDirection);
+    return particles;
+  }
+  if (p.field == FieldSource::Curvature) {
+    curvatureField(particles, scene.soup);
+    return particles;
+  }
+  SphSolver solver(std::move(particles), scene.surface, sph);
+  solver.run([&](int step) {
+    if (p.frames > 0 && onFrame && step % p.frames == 0)
+      onFrame(step, assemble(p, scene, illustrateScene(p, scene, solver.particles()), nullptr));
+  });
+  SphReport r = solver.report();
+  Json& j = stats["sph"];
+  j["steps"] = r.steps;
+  j["dt"] = r.dt;
+  j["sound_speed"] = r.soundSpeed;
+  j["smoothing_length"] = r.smoothingLength;
+  j["max_density_error"] = r.maxDensityError;
+  j["sloshing"] = r.sloshing;
+  j["neighbour_rebuilds"] = r.neighbourRebuilds;
+  return solver.particles();
+}
+
+Json inputJson(const TriangleSoup& soup, const LoadReport& r) {
+  Json j = Json::object();
+  j["vertices"] = r.verticesRead;
+  j["faces"] = r.facesRead;
+  j["triangles"] = soup.triangles.size();
+  j["polygons_triangulated"] = r.polygonsTriangulated;
+  Json dropped = Json::object();
+  dropped["degenerate"] = r.degenerateDropped;
+  dropped["duplicate"] = r.duplicateDropped;
+  j["faces_dropped"] = dropped;
+  return j;
+}
+
+}  // namespace
+
+RenderResult render(const std::string& modelPath, const RenderParams& params, Logger* log,
+                    const std::function<void(int, const Drawing&)>& onFrame) {
+  validate(params);
+  if (params.threads > 0) omp_set_num_threads(params.threads);
+  RenderResult result;
+  Json& stats = result.stats;
+  stats["model"] = std::filesystem::path(modelPath).filename().string();
+  StageTimer timer(stats["seconds"]);
+
+  // Load mesh: a soup, every face kept
+  LoadReport loaded;
+  TriangleSoup soup = loadMesh(modelPath, &loaded);
+  stats["input"] = inputJson(soup, loaded);
+  if (loaded.degenerateDropped + loaded.duplicateDropped > 0)
+    logWarn(log, modelPath + ": " + describeDrops(loaded));
+  timer.lap("load");
+
+  // Camera, depth buffer, surface index, outline layer
+  Camera camera = makeCamera(soup, params.camera, params.page.width, params.page.height);
+  DepthBuffer depth(soup, camera, depthPixelsPerUnit(params.page));
+  OutlineParams op = params.outline;
+  op.width = params.illustration.penWidth * unitsPerMm(params.page);
+  Layer outline = drawOutline(soup, camera, depth, op);
+  TriangleIndex surface(soup);
+  Scene scene{std::move(soup), camera, std::move(depth), std::move(surface), std::move(outline)};
+  timer.lap("view");
+
+  // Seed particles (Loop subdivision, even spacing)
+  ParticleSet particles = seedParticles(scene.soup, scene.surface, params.seed);
+  stats["particles"] = particles.size();
+  timer.lap("seed");
+
+  // Run SPH (or a baseline field)
+  particles = computeField(params, scene, std::move(particles), stats, onFrame);
+  timer.lap("field");
+
+  // Fields, tone, visibility, strokes
+  Illustration ill = illustrateScene(params, scene, particles);
+  timer.lap("illustrate");
+
+  // Order paths, assemble the drawing
+  result.drawing = assemble(params, scene, std::move(ill), &stats);
+  result.camera = camera;
+  timer.lap("paths");
+  return result;
+}
+
+}  // namespace hatch
