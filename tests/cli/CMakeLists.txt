@@ -1,0 +1,2 @@
+hatch_test(cli_test SOURCES cli_test.cpp LIBS hatch_core)
+add_dependencies(cli_test hatch)

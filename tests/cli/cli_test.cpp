@@ -1,0 +1,184 @@
+// Runs the real `hatch` binary: exit codes, messages, no partial output, the
+// --camera-out contract, determinism across thread counts.
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "mesh_suite.h"
+
+namespace hatch {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs hatch with `args`; captures stdout and stderr through files.
+Run hatch(const std::string& args, const std::string& dir) {
+  std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
+  std::string cmd = std::string(HATCH_BINARY) + " " + args + " >" + out + " 2>" + err;
+  int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+void writeText(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+const char* kFast = " --particles 1500 --steps 5";
+
+TEST(Cli, HelpDocumentsOptionsWithDefaults) {
+  std::string dir = test::tempDir("cli");
+  Run r = hatch("--help", dir);
+  EXPECT_EQ(r.code, 0);
+  for (const char* opt : {"--view", "--up", "--eye", "--fov", "--ortho", "--size", "--dpi", "--threads", "--stats",
+                          "--camera-out", "--particles", "--steps", "--dt", "--kernel", "--field", "--theta1",
+                          "--style", "--layers", "--min-stroke", "--frames", "--light"})
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
+  EXPECT_NE(r.out.find("30,20"), std::string::npos);
+  EXPECT_EQ(hatch("--version", dir).code, 0);
+}
+
+TEST(Cli, BadUsageExitsTwoWithOneLineAndNoFile) {
+  std::string dir = test::tempDir("cli");
+  std::string model = test::dataPath("spot.obj");
+  for (const std::string& args : {std::string(""), model + " -o " + dir + "/a.svg --view nope",
+                                  model + " -o " + dir + "/a.svg --bogus", model + " -o " + dir + "/a.svg --size 0,5mm",
+                                  model + " -o " + dir + "/a.svg --layers hatch,paint",
+                                  model + " -o " + dir + "/a.svg --theta1 0.2 --theta2 0.5",
+                                  model + " -o " + dir + "/a.xyz"}) {
+    Run r = hatch(args, dir);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(dir + "/a.svg")) << args;
+  }
+}
+
+TEST(Cli, BadInputExitsOneNamingTheFileAndKeepsExistingOutput) {
+  std::string dir = test::tempDir("cli");
+  writeText(dir + "/garbage.obj", "v 0 0 0\nv 1 0 x\nf 1 2 3\n");
+  writeText(dir + "/keep.svg", "precious");
+  for (const std::string& model : {dir + "/missing.obj", dir + "/garbage.obj", dir + "/model.abc"}) {
+    Run r = hatch(model + " -o " + dir + "/keep.svg", dir);
+    EXPECT_EQ(r.code, 1) << model << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(fs::path(model).filename().string()), std::string::npos) << r.err;
+    EXPECT_EQ(slurp(dir + "/keep.svg"), "precious");
+  }
+  for (auto& e : fs::directory_iterator(dir))  // no temporary file left behind
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+// Every number of every `d="..."` path in the SVG, as points.
+std::vector<std::array<double, 2>> svgPoints(const std::string& svg) {
+  std::vector<std::array<double, 2>> pts;
+  std::regex path("d=\"([^\"]*)\"");
+  std::regex num("-?[0-9]*\\.?[0-9]+(e-?[0-9]+)?");
+  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), path); it != std::sregex_iterator(); ++it) {
+    std::string d = (*it)[1];
+    std::vector<double> v;
+    for (auto n = std::sregex_iterator(d.begin(), d.end(), num); n != std::sregex_iterator(); ++n)
+      v.push_back(std::stod(n->str()));
+    for (size_t k = 0; k + 1 < v.size(); k += 2) pts.push_back({v[k], v[k + 1]});
+  }
+  return pts;
+}
+
+std::vector<double> jsonArray(const std::string& json, const std::string& key) {
+  size_t at = json.find("\"" + key + "\"");
+  size_t open = json.find('[', at), close = json.find(']', open);
+  std::stringstream in(json.substr(open + 1, close - open - 1));
+  std::vector<double> v;
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stod(item));
+  return v;
+}
+
+double jsonNumber(const std::string& json, const std::string& key) {
+  size_t at = json.find("\"" + key + "\"");
+  return std::stod(json.substr(json.find(':', at) + 1));
+}
+
+// A model vertex projected with --camera-out's matrices lands on the drawing's outline:
+// a single triangle's boundary edges are drawn, so its corners are path vertices.
+void checkCameraContract(const std::string& extra) {
+  std::string dir = test::tempDir("cli");
+  writeText(dir + "/tri.obj", "v -1 -0.5 0.2\nv 1.2 -0.3 -0.1\nv 0.1 1 0\nf 1 2 3\n");
+  Run r = hatch(dir + "/tri.obj -o " + dir + "/tri.svg --layers outline --camera-out " + dir + "/cam.json " + extra +
+                    " --particles 200 --steps 1",
+                dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string cam = slurp(dir + "/cam.json");
+  auto view = jsonArray(cam, "view"), proj = jsonArray(cam, "projection");
+  ASSERT_EQ(view.size(), 16u);
+  ASSERT_EQ(proj.size(), 16u);
+  double w = jsonNumber(cam, "width"), h = jsonNumber(cam, "height");
+  auto pts = svgPoints(slurp(dir + "/tri.svg"));
+  ASSERT_FALSE(pts.empty());
+  const double corners[3][3] = {{-1, -0.5, 0.2}, {1.2, -0.3, -0.1}, {0.1, 1, 0}};
+  for (auto& c : corners) {
+    double e[4], clip[4];
+    for (int i = 0; i < 4; ++i) e[i] = view[4 * i] * c[0] + view[4 * i + 1] * c[1] + view[4 * i + 2] * c[2] + view[4 * i + 3];
+    for (int i = 0; i < 4; ++i) clip[i] = proj[4 * i] * e[0] + proj[4 * i + 1] * e[1] + proj[4 * i + 2] * e[2] + proj[4 * i + 3] * e[3];
+    double x = (clip[0] / clip[3] + 1) * 0.5 * w, y = (1 - clip[1] / clip[3]) * 0.5 * h;
+    double best = 1e9;
+    for (auto& p : pts) best = std::min(best, std::hypot(p[0] - x, p[1] - y));
+    EXPECT_LT(best, 0.02 * w) << extra << ": corner projects to " << x << "," << y;
+  }
+}
+
+TEST(Cli, CameraOutMatchesTheDrawingPerspective) { checkCameraContract("--view 30,20"); }
+TEST(Cli, CameraOutMatchesTheDrawingOrtho) { checkCameraContract("--ortho --view 10,50 --size 200,100mm"); }
+TEST(Cli, CameraOutMatchesTheDrawingEye) { checkCameraContract("--eye 0.3,0.2,5 --target 0,0,0"); }
+
+TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
+  std::string dir = test::tempDir("cli");
+  std::string model = test::dataPath("spot.obj");
+  Run one = hatch(model + " -o " + dir + "/t1.svg --threads 1 --stats" + kFast, dir);
+  Run two = hatch(model + " -o " + dir + "/t2.svg --threads 2" + kFast, dir);
+  ASSERT_EQ(one.code, 0) << one.err;
+  ASSERT_EQ(two.code, 0) << two.err;
+  EXPECT_EQ(slurp(dir + "/t1.svg"), slurp(dir + "/t2.svg"));
+  EXPECT_EQ(lines(one.out), 1);
+  EXPECT_EQ(one.out.front(), '{');
+  for (const char* key : {"\"input\"", "\"particles\"", "\"layers\"", "\"ink\"", "\"travel\"", "\"seconds\""})
+    EXPECT_NE(one.out.find(key), std::string::npos) << key;
+}
+
+TEST(Cli, WritesPdfPngAndFrames) {
+  std::string dir = test::tempDir("cli");
+  std::string model = test::dataPath("spot.obj");
+  for (const char* ext : {"pdf", "png"}) {
+    Run r = hatch(model + " -o " + dir + "/s." + ext + kFast, dir);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(fs::file_size(dir + "/s." + ext), 1000u);
+  }
+  Run r = hatch(model + " -o " + dir + "/f.svg --frames 2 --particles 1500 --steps 4", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir + "/f-0002.svg"));
+  EXPECT_TRUE(fs::exists(dir + "/f-0004.svg"));
+}
+
+}  // namespace
+}  // namespace hatch

@@ -1,0 +1,1 @@
+hatch_test(core_test SOURCES json_test.cpp LIBS hatch_core)
