@@ -1,6 +1,7 @@
 #pragma once
 // Exact closest-point queries against the triangles of a soup (a BVH over the
 // triangles). Correct for soups, non-manifold input and points near sharp edges.
+// All positions and distances are in model coordinates / model units.
 
 #include <memory>
 #include <vector>
@@ -17,13 +18,17 @@ struct SurfacePoint {
 };
 
 // Closest point to p on triangle (a, b, c): Ericson, Real-Time Collision Detection 5.1.5.
-// Returns the point; `bary` receives its barycentric coordinates.
+// Returns the point; `bary` receives its barycentric coordinates (weights of a, b, c,
+// each in [0, 1], summing to 1). Degenerate triangles (repeated corners, collinear, or
+// an angle with sin < 1e-8) are handled as their nearest edge, so the answer is
+// always finite; a triangle with all corners equal returns a.
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary = nullptr);
 
 class TriangleIndex {
  public:
   // Keeps a copy of the triangle corners. Degenerate triangles are allowed (closest
   // point still exact). Empty soups give an index whose queries return triangle -1.
+  // Throws Error(Runtime) if a triangle indexes a vertex out of range.
   explicit TriangleIndex(const TriangleSoup& soup);
   ~TriangleIndex();
   TriangleIndex(TriangleIndex&&) noexcept;
@@ -31,10 +36,14 @@ class TriangleIndex {
 
   // Exact closest point over all triangles. Ties are broken by the lowest triangle
   // index so the answer does not depend on traversal order. Thread-safe (const).
+  // A non-finite p returns triangle -1.
   SurfacePoint closest(const Vec3& p) const;
+  // The same answer as closest(p), bit for bit, usually faster when `hint` (any
+  // triangle index, e.g. last step's) is near the answer. hint < 0 or out of range is ignored.
+  SurfacePoint closest(const Vec3& p, int hint) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate).
   Vec3 normal(int t) const;
-  size_t size() const;
+  size_t size() const;  // number of triangles (degenerate ones included)
 
  private:
   struct Impl;

@@ -1,0 +1,286 @@
+// TriangleIndex: a bounding-volume hierarchy over triangle boxes (binned SAH
+// build, flat depth-first node array) answering exact closest-point queries.
+//
+// Exactness: every candidate triangle is measured with the same kernel as
+// closestPointOnTriangle, and the best is the lexicographic minimum of
+// (squared distance, triangle index). A subtree is skipped only when its box is
+// farther than the current best plus a rounding slack, so the answer equals a
+// brute-force loop over all triangles whatever the traversal order.
+
+#include "hatch/geometry/triangle_index.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "closest_point_impl.h"
+#include "hatch/core/error.h"
+
+namespace hatch {
+
+namespace {
+
+constexpr int kLeafSize = 4;        // triangles per leaf at most (unless all centroids coincide)
+constexpr int kBins = 16;           // SAH bins per split
+constexpr int kMaxSahDepth = 48;    // below this depth splits fall back to the object median
+constexpr int kStackSize = 128;     // > kMaxSahDepth + log2(INT_MAX)
+constexpr double kSlackRel = 1e-10; // rounding slack on pruning, relative to the scene + query scale
+
+struct Box {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void grow(const Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  void grow(const Box& b) {
+    lo = lo.cwiseMin(b.lo);
+    hi = hi.cwiseMax(b.hi);
+  }
+  double halfArea() const {
+    if (!(hi.x() >= lo.x())) return 0.0;
+    const Vec3 d = hi - lo;
+    return d.x() * d.y() + d.y() * d.z() + d.z() * d.x();
+  }
+};
+
+// Flat node: inner nodes have count == 0, the left child right after them and the
+// right child at `first`; leaves cover tris_[first, first + count).
+struct Node {
+  double lo[3], hi[3];
+  int first = 0;
+  int count = 0;
+};
+
+struct BuildItem {
+  Box box;
+  Vec3 centroid;
+  int triangle;
+};
+
+}  // namespace
+
+struct TriangleIndex::Impl {
+  std::vector<Vec3> corners;   // 3 per input triangle, input order (for normal())
+  std::vector<Node> nodes;
+  std::vector<std::array<Vec3, 3>> leafTris;  // corners in leaf order
+  std::vector<int> leafIds;                   // input triangle index in leaf order
+  double sceneScale = 0.0;                    // max |coordinate| + box diagonal
+
+  void build(std::vector<BuildItem>& items);
+  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth);
+  int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
+  SurfacePoint query(const Vec3& p, int hint) const;
+};
+
+namespace {
+
+double boxDistance2(const Node& n, const Vec3& p) {
+  double d2 = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double below = n.lo[k] - p[k], above = p[k] - n.hi[k];
+    const double d = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+    d2 += d * d;
+  }
+  return d2;
+}
+
+}  // namespace
+
+// Binned SAH along the widest centroid axis; returns the split position in
+// [begin, end] after partitioning, or -1 if no bin boundary separates the items.
+int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const {
+  const Vec3 ext = cbox.hi - cbox.lo;
+  int axis = 0;
+  if (ext.y() > ext[axis]) axis = 1;
+  if (ext.z() > ext[axis]) axis = 2;
+  if (!(ext[axis] > 0.0)) return -1;
+  const double lo = cbox.lo[axis], scale = kBins / ext[axis];
+  auto binOf = [&](const BuildItem& it) { return std::min(kBins - 1, static_cast<int>((it.centroid[axis] - lo) * scale)); };
+  std::array<Box, kBins> boxes;
+  std::array<int, kBins> counts{};
+  for (int i = begin; i < end; ++i) {
+    const int b = binOf(items[i]);
+    boxes[b].grow(items[i].box);
+    ++counts[b];
+  }
+  // Sweep: cost of splitting after bin k = A_left * N_left + A_right * N_right.
+  std::array<double, kBins> leftCost{};
+  Box acc;
+  int n = 0;
+  for (int k = 0; k < kBins - 1; ++k) {
+    acc.grow(boxes[k]);
+    n += counts[k];
+    leftCost[k] = acc.halfArea() * n;
+  }
+  acc = Box();
+  n = 0;
+  double bestCost = std::numeric_limits<double>::infinity();
+  int bestBin = -1;
+  for (int k = kBins - 1; k > 0; --k) {
+    acc.grow(boxes[k]);
+    n += counts[k];
+    const double cost = leftCost[k - 1] + acc.halfArea() * n;
+    if (n < end - begin && n > 0 && cost < bestCost) {
+      bestCost = cost;
+      bestBin = k;
+    }
+  }
+  if (bestBin < 0) return -1;
+  auto mid = std::stable_partition(items.begin() + begin, items.begin() + end,
+                                   [&](const BuildItem& it) { return binOf(it) < bestBin; });
+  return static_cast<int>(mid - items.begin());
+}
+
+int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth) {
+  const int index = static_cast<int>(nodes.size());
+  nodes.emplace_back();
+  Box box, cbox;
+  for (int i = begin; i < end; ++i) {
+    box.grow(items[i].box);
+    cbox.grow(items[i].centroid);
+  }
+  for (int k = 0; k < 3; ++k) {
+    nodes[index].lo[k] = box.lo[k];
+    nodes[index].hi[k] = box.hi[k];
+  }
+  const int count = end - begin;
+  if (count <= kLeafSize) {
+    nodes[index].first = static_cast<int>(leafIds.size());
+    nodes[index].count = count;
+    for (int i = begin; i < end; ++i) {
+      const int t = items[i].triangle;
+      leafIds.push_back(t);
+      leafTris.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
+    }
+    return index;
+  }
+  int mid = depth < kMaxSahDepth ? splitSah(items, begin, end, cbox) : -1;
+  if (mid <= begin || mid >= end) {
+    // Object median along the widest centroid axis (index order breaks ties: deterministic).
+    const Vec3 ext = cbox.hi - cbox.lo;
+    int axis = 0;
+    if (ext.y() > ext[axis]) axis = 1;
+    if (ext.z() > ext[axis]) axis = 2;
+    mid = begin + count / 2;
+    std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                     [axis](const BuildItem& x, const BuildItem& y) {
+                       return x.centroid[axis] < y.centroid[axis] ||
+                              (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
+                     });
+  }
+  buildNode(items, begin, mid, depth + 1);
+  const int right = buildNode(items, mid, end, depth + 1);
+  nodes[index].first = right;
+  nodes[index].count = 0;
+  return index;
+}
+
+void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
+  nodes.reserve(2 * items.size() / kLeafSize + 2);
+  leafIds.reserve(items.size());
+  leafTris.reserve(items.size());
+  if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
+}
+
+SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
+  SurfacePoint best;
+  if (nodes.empty()) return best;
+  double bestD2 = std::numeric_limits<double>::infinity();
+  int bestId = std::numeric_limits<int>::max();
+  const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
+  double bound = bestD2;  // (sqrt(bestD2) + slack)^2: boxes beyond it cannot hold a better triangle
+  auto consider = [&](const std::array<Vec3, 3>& tri, int id) {
+    Vec3 bary;
+    const Vec3 q = detail::closestOnTriangle(p, tri[0], tri[1], tri[2], &bary);
+    const double d2 = (p - q).squaredNorm();
+    if (d2 < bestD2 || (d2 == bestD2 && id < bestId)) {
+      bestD2 = d2;
+      bestId = id;
+      best.position = q;
+      best.barycentric = bary;
+      const double r = std::sqrt(d2) + slack;
+      bound = r * r;
+    }
+  };
+  if (hint >= 0 && static_cast<size_t>(hint) * 3 < corners.size())
+    consider({corners[3 * hint], corners[3 * hint + 1], corners[3 * hint + 2]}, hint);
+
+  std::array<std::pair<int, double>, kStackSize> stack;
+  int top = 0;
+  stack[top++] = {0, boxDistance2(nodes[0], p)};
+  while (top > 0) {
+    auto [ni, nd] = stack[--top];
+    if (nd > bound) continue;
+    while (true) {
+      const Node& node = nodes[ni];
+      if (node.count > 0) {
+        for (int i = node.first; i < node.first + node.count; ++i) consider(leafTris[i], leafIds[i]);
+        break;
+      }
+      int a = ni + 1, b = node.first;
+      double da = boxDistance2(nodes[a], p), db = boxDistance2(nodes[b], p);
+      if (db < da) {
+        std::swap(a, b);
+        std::swap(da, db);
+      }
+      if (da > bound) break;
+      if (db <= bound) stack[top++] = {b, db};
+      ni = a;
+    }
+  }
+  if (bestId == std::numeric_limits<int>::max()) return SurfacePoint();  // non-finite query
+  best.triangle = bestId;
+  best.distance = std::sqrt(bestD2);
+  return best;
+}
+
+TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<Impl>()) {
+  const size_t n = soup.triangles.size();
+  impl_->corners.resize(3 * n);
+  std::vector<BuildItem> items(n);
+  Box all;
+  for (size_t t = 0; t < n; ++t) {
+    Box b;
+    for (int k = 0; k < 3; ++k) {
+      const int v = soup.triangles[t][k];
+      if (v < 0 || static_cast<size_t>(v) >= soup.positions.size())
+        throw Error(Error::Kind::Runtime, "", "TriangleIndex: triangle " + std::to_string(t) + " indexes vertex " +
+                                                  std::to_string(v) + " out of range");
+      impl_->corners[3 * t + k] = soup.positions[v];
+      b.grow(soup.positions[v]);
+    }
+    items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
+    all.grow(b);
+  }
+  if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
+  impl_->build(items);
+}
+
+TriangleIndex::~TriangleIndex() = default;
+TriangleIndex::TriangleIndex(TriangleIndex&&) noexcept = default;
+TriangleIndex& TriangleIndex::operator=(TriangleIndex&&) noexcept = default;
+
+SurfacePoint TriangleIndex::closest(const Vec3& p) const { return impl_->query(p, -1); }
+SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl_->query(p, hint); }
+
+Vec3 TriangleIndex::normal(int t) const {
+  if (t < 0 || static_cast<size_t>(t) >= size()) return Vec3::Zero();
+  const Vec3& a = impl_->corners[3 * t];
+  const Vec3 n = (impl_->corners[3 * t + 1] - a).cross(impl_->corners[3 * t + 2] - a);
+  const double len = n.norm();
+  return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }
+
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
+  Vec3 local;
+  const Vec3 q = detail::closestOnTriangle(p, a, b, c, &local);
+  if (bary) *bary = local;
+  return q;
+}
+
+}  // namespace hatch
