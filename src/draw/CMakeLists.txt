@@ -1,1 +1,1 @@
-hatch_module(draw SOURCES drawing.cpp paths.cpp DEPS hatch_core)
+hatch_module(draw SOURCES drawing.cpp paths.cpp point_index.cpp DEPS hatch_core)

@@ -1,6 +1,7 @@
 #pragma once
 // Plotter path optimisation: merge strokes that meet end to end, drop short
 // fragments, order to shorten pen-up travel (greedy nearest endpoint, with reversal).
+// All lengths are drawing units (draw/drawing.h). An empty layer stays empty.
 
 #include "hatch/draw/drawing.h"
 
@@ -16,9 +17,20 @@ struct PathParams {
   double mergeTolerance = 0.05;  // drawing units: endpoints closer than this are joined
   double minLength = 0.0;        // drawing units: shorter strokes are dropped
   bool order = true;
+  int improvePasses = 3;         // 2-opt passes after the greedy order (0: greedy only)
 };
 
+// Count, ink and travel of the strokes in their current order (empty layer: all zero).
 PathStats measurePaths(const Layer& layer);
+// In place, in three steps:
+//  1. merge: a stroke whose end lies within mergeTolerance of another's start or end
+//     is joined to it (reversed when needed), repeatedly, so pieces of one polyline
+//     rejoin; exactly coincident joint points are stored once. If any piece of a
+//     chain has per-point widths, the merged stroke has widths for every point
+//     (pieces without widths get the layer width).
+//  2. drop: strokes with fewer than two points or shorter than minLength go.
+//  3. order (if params.order): greedy nearest endpoint from (0,0), strokes reversed
+//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal).
 // Deterministic: the result depends only on the input strokes and params.
 void optimizePaths(Layer& layer, const PathParams& params);
 

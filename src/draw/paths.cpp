@@ -1,0 +1,277 @@
+// Plotter path optimisation: merge, drop, order (greedy nearest endpoint + 2-opt).
+// Stroke i owns endpoint ids 2i (its first point) and 2i+1 (its last point).
+#include "hatch/draw/paths.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "point_index.h"
+
+namespace hatch {
+
+namespace {
+
+using detail::PointIndex;
+
+double polylineLength(const std::vector<Vec2>& points) {
+  double length = 0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+std::vector<Vec2> endpointsOf(const std::vector<Stroke>& strokes) {
+  std::vector<Vec2> ends;
+  ends.reserve(2 * strokes.size());
+  for (const Stroke& s : strokes) {
+    ends.push_back(s.points.front());
+    ends.push_back(s.points.back());
+  }
+  return ends;
+}
+
+// One piece of a chain: stroke index and whether it is walked backwards.
+struct Piece {
+  int stroke;
+  bool reversed;
+};
+
+// Follows the chain from endpoint `from` (an endpoint id whose stroke is already
+// taken), taking the nearest live endpoint within tolerance each time.
+std::vector<Piece> followChain(PointIndex& index, const std::vector<Stroke>& strokes, int from, double tol2,
+                               bool forward) {
+  std::vector<Piece> pieces;
+  Vec2 at = index.point(from);
+  for (;;) {
+    const int hit = index.nearest(at, tol2);
+    if (hit < 0) break;
+    const int t = hit / 2;
+    const bool hitEnd = (hit % 2) == 1;
+    index.remove(2 * t);
+    index.remove(2 * t + 1);
+    // Forward: we enter t at the hit endpoint. Backward: we leave t at the hit endpoint.
+    const bool reversed = forward ? hitEnd : !hitEnd;
+    pieces.push_back({t, reversed});
+    const Stroke& s = strokes[static_cast<size_t>(t)];
+    at = hitEnd ? s.points.front() : s.points.back();
+  }
+  return pieces;
+}
+
+Stroke joinPieces(std::vector<Stroke>& strokes, const std::vector<Piece>& chain, double layerWidth) {
+  if (chain.size() == 1) return std::move(strokes[static_cast<size_t>(chain[0].stroke)]);  // never reversed
+  bool anyWidths = false;
+  for (const Piece& p : chain) anyWidths = anyWidths || !strokes[static_cast<size_t>(p.stroke)].widths.empty();
+  // (a widths vector of the wrong size counts as absent)
+  Stroke out;
+  for (const Piece& p : chain) {
+    const Stroke& s = strokes[static_cast<size_t>(p.stroke)];
+    const size_t n = s.points.size();
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = p.reversed ? n - 1 - k : k;
+      // A joint point shared exactly by both pieces is stored once
+      if (k == 0 && !out.points.empty() && out.points.back() == s.points[i]) continue;
+      out.points.push_back(s.points[i]);
+      if (anyWidths) out.widths.push_back(s.widths.size() == n ? s.widths[i] : layerWidth);
+    }
+  }
+  if (out.points.size() == 1) out.points.push_back(out.points.front());  // all-coincident chain
+  if (anyWidths && out.widths.size() < out.points.size()) out.widths.push_back(out.widths.back());
+  return out;
+}
+
+// Step 1: chains of strokes whose endpoints meet within `tol` become one stroke.
+// Chains are grown in input order (the first untaken stroke seeds the next chain).
+std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, double tol, double layerWidth) {
+  if (tol < 0 || strokes.size() < 2) return strokes;
+  PointIndex index(endpointsOf(strokes));
+  const double tol2 = tol * tol;
+  std::vector<Stroke> merged;
+  for (size_t s = 0; s < strokes.size(); ++s) {
+    if (!index.isLive(static_cast<int>(2 * s))) continue;
+    index.remove(static_cast<int>(2 * s));
+    index.remove(static_cast<int>(2 * s + 1));
+    const std::vector<Piece> after = followChain(index, strokes, static_cast<int>(2 * s + 1), tol2, true);
+    const std::vector<Piece> before = followChain(index, strokes, static_cast<int>(2 * s), tol2, false);
+    std::vector<Piece> chain(before.rbegin(), before.rend());
+    chain.push_back({static_cast<int>(s), false});
+    chain.insert(chain.end(), after.begin(), after.end());
+    merged.push_back(joinPieces(strokes, chain, layerWidth));
+  }
+  return merged;
+}
+
+// The current tour: strokes in order, each possibly reversed.
+struct Tour {
+  std::vector<Vec2> ends;   // endpoint positions, fixed (id 2i: first point of stroke i)
+  std::vector<int> stroke;  // position -> stroke
+  std::vector<char> rev;    // position -> reversed?
+  std::vector<int> pos;     // stroke -> position
+
+  int startId(int i) const { return 2 * stroke[static_cast<size_t>(i)] + (rev[static_cast<size_t>(i)] ? 1 : 0); }
+  int endId(int i) const { return 2 * stroke[static_cast<size_t>(i)] + (rev[static_cast<size_t>(i)] ? 0 : 1); }
+  const Vec2& start(int i) const { return ends[static_cast<size_t>(startId(i))]; }
+  const Vec2& end(int i) const { return ends[static_cast<size_t>(endId(i))]; }
+  int size() const { return static_cast<int>(stroke.size()); }
+
+  // Reverses positions i..j (order and direction of each stroke).
+  void reverseSpan(int i, int j) {
+    std::reverse(stroke.begin() + i, stroke.begin() + j + 1);
+    std::reverse(rev.begin() + i, rev.begin() + j + 1);
+    for (int k = i; k <= j; ++k) {
+      rev[static_cast<size_t>(k)] = !rev[static_cast<size_t>(k)];
+      pos[static_cast<size_t>(stroke[static_cast<size_t>(k)])] = k;
+    }
+  }
+};
+
+// Candidate lists for 2-opt: the k nearest endpoints of every endpoint (flat,
+// k per endpoint, -1 padded) and of the origin. Queried in tree order for locality.
+struct Candidates {
+  int k = 0;
+  std::vector<int> ofEndpoint;
+  std::vector<int> ofOrigin;
+  const int* of(int endpoint) const { return ofEndpoint.data() + static_cast<size_t>(endpoint) * k; }
+};
+
+Candidates nearestEndpoints(const PointIndex& index, int k) {
+  Candidates c;
+  c.k = k;
+  c.ofEndpoint.assign(index.size() * static_cast<size_t>(k), -1);
+  for (const int e : index.treeOrder()) index.kNearest(index.point(e), k, c.ofEndpoint.data() + static_cast<size_t>(e) * k);
+  c.ofOrigin.assign(static_cast<size_t>(k), -1);
+  index.kNearest(Vec2::Zero(), k, c.ofOrigin.data());
+  return c;
+}
+
+// Step 3a: greedy nearest endpoint from the origin (consumes the index).
+Tour greedyTour(std::vector<Vec2> ends, PointIndex& index) {
+  Tour tour;
+  tour.ends = std::move(ends);
+  const size_t n = tour.ends.size() / 2;
+  tour.stroke.reserve(n);
+  tour.rev.reserve(n);
+  tour.pos.assign(n, -1);
+  Vec2 at = Vec2::Zero();
+  while (index.liveCount() > 0) {
+    const int hit = index.nearest(at);
+    const int t = hit / 2;
+    const bool reversed = (hit % 2) == 1;
+    index.remove(2 * t);
+    index.remove(2 * t + 1);
+    tour.pos[static_cast<size_t>(t)] = static_cast<int>(tour.stroke.size());
+    tour.stroke.push_back(t);
+    tour.rev.push_back(reversed ? 1 : 0);
+    at = tour.ends[static_cast<size_t>(reversed ? 2 * t : 2 * t + 1)];
+  }
+  return tour;
+}
+
+// Travel saved by reversing positions i..j: the jumps into i and out of j are
+// replaced by jumps into j's end and out of i's start. The tour is open at its
+// end: after the last stroke there is no jump.
+double reversalGain(const Tour& tour, int i, int j) {
+  const Vec2 before = i > 0 ? tour.end(i - 1) : Vec2::Zero();
+  double gain = (before - tour.start(i)).norm() - (before - tour.end(j)).norm();
+  if (j + 1 < tour.size()) {
+    const Vec2& after = tour.start(j + 1);
+    gain += (tour.end(j) - after).norm() - (tour.start(i) - after).norm();
+  }
+  return gain;
+}
+
+// Step 3b: 2-opt passes over candidate lists. A reversal (i, j) is tried when
+// end(j) is near the point before i, or start(i) is near the point after j.
+// Reversals are capped in length so a pass stays near O(n k).
+bool improvePass(Tour& tour, const Candidates& cand) {
+  constexpr int kMaxSpan = 5000;
+  constexpr double kMinGain = 1e-9;
+  const int n = tour.size();
+  bool improved = false;
+  for (int i = 0; i < n; ++i) {  // end(j) near the point before i
+    const int* near = i > 0 ? cand.of(tour.endId(i - 1)) : cand.ofOrigin.data();
+    for (int c = 0; c < cand.k && near[c] >= 0; ++c) {
+      const int j = tour.pos[static_cast<size_t>(near[c] / 2)];
+      if (j < i || j - i > kMaxSpan || tour.endId(j) != near[c]) continue;
+      if (reversalGain(tour, i, j) > kMinGain) {
+        tour.reverseSpan(i, j);
+        improved = true;
+        break;
+      }
+    }
+  }
+  for (int j = 0; j + 1 < n; ++j) {  // start(i) near the point after j
+    const int* near = cand.of(tour.startId(j + 1));
+    for (int c = 0; c < cand.k && near[c] >= 0; ++c) {
+      const int i = tour.pos[static_cast<size_t>(near[c] / 2)];
+      if (i > j || j - i > kMaxSpan || tour.startId(i) != near[c]) continue;
+      if (reversalGain(tour, i, j) > kMinGain) {
+        tour.reverseSpan(i, j);
+        improved = true;
+        break;
+      }
+    }
+  }
+  return improved;
+}
+
+// Step 3: greedy order, then up to `passes` 2-opt passes.
+Tour orderStrokes(const std::vector<Stroke>& strokes, int passes) {
+  constexpr int kNeighbours = 8;
+  std::vector<Vec2> ends = endpointsOf(strokes);
+  PointIndex index(ends);
+  Candidates cand;
+  if (passes > 0) cand = nearestEndpoints(index, kNeighbours);
+  Tour tour = greedyTour(std::move(ends), index);
+  for (int pass = 0; pass < passes; ++pass)
+    if (!improvePass(tour, cand)) break;
+  return tour;
+}
+
+std::vector<Stroke> applyTour(std::vector<Stroke>& strokes, const Tour& tour) {
+  std::vector<Stroke> out;
+  out.reserve(strokes.size());
+  for (int i = 0; i < tour.size(); ++i) {
+    Stroke s = std::move(strokes[static_cast<size_t>(tour.stroke[static_cast<size_t>(i)])]);
+    if (tour.rev[static_cast<size_t>(i)]) {
+      std::reverse(s.points.begin(), s.points.end());
+      std::reverse(s.widths.begin(), s.widths.end());
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+}  // namespace
+
+PathStats measurePaths(const Layer& layer) {
+  PathStats stats;
+  Vec2 at = Vec2::Zero();
+  for (const Stroke& s : layer.strokes) {
+    if (s.points.empty()) continue;
+    ++stats.strokes;
+    stats.ink += polylineLength(s.points);
+    stats.travel += (s.points.front() - at).norm();
+    at = s.points.back();
+  }
+  return stats;
+}
+
+void optimizePaths(Layer& layer, const PathParams& params) {
+  // Strokes without a segment carry no ink
+  std::vector<Stroke> strokes;
+  strokes.reserve(layer.strokes.size());
+  for (Stroke& s : layer.strokes)
+    if (s.points.size() >= 2) strokes.push_back(std::move(s));
+  layer.strokes.clear();
+
+  strokes = mergeStrokes(std::move(strokes), params.mergeTolerance, layer.width);
+  std::erase_if(strokes, [&](const Stroke& s) { return polylineLength(s.points) < params.minLength; });
+  if (!params.order || strokes.empty()) {
+    layer.strokes = std::move(strokes);
+    return;
+  }
+  const Tour tour = orderStrokes(strokes, params.improvePasses);
+  layer.strokes = applyTour(strokes, tour);
+}
+
+}  // namespace hatch

@@ -1,0 +1,134 @@
+#include "point_index.h"
+
+#include <algorithm>
+
+namespace hatch::detail {
+
+namespace {
+constexpr int kLeafSize = 8;
+}
+
+PointIndex::PointIndex(const std::vector<Vec2>& points)
+    : points_(points), leafOf_(points.size(), -1), live_(points.size(), 1) {
+  entries_.reserve(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) entries_.push_back({points_[i], static_cast<int>(i)});
+  if (!points_.empty()) {
+    nodes_.reserve(4 * points_.size() / kLeafSize + 4);
+    build(0, static_cast<int>(points_.size()), -1);
+  }
+}
+
+int PointIndex::build(int begin, int end, int parent) {
+  const int self = static_cast<int>(nodes_.size());
+  nodes_.emplace_back();
+  Node node;
+  node.begin = begin;
+  node.end = end;
+  node.parent = parent;
+  node.live = end - begin;
+  // Bounding box of the range
+  node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
+  node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
+  for (int i = begin; i < end; ++i) {
+    const Vec2& p = entries_[static_cast<size_t>(i)].p;
+    for (int a = 0; a < 2; ++a) {
+      node.lo[a] = std::min(node.lo[a], p[a]);
+      node.hi[a] = std::max(node.hi[a], p[a]);
+    }
+  }
+  if (end - begin <= kLeafSize) {
+    for (int i = begin; i < end; ++i) leafOf_[static_cast<size_t>(entries_[static_cast<size_t>(i)].id)] = self;
+    nodes_[static_cast<size_t>(self)] = node;
+    return self;
+  }
+  // Split at the median of the wider axis (ties by id: the layout is deterministic)
+  const int axis = (node.hi[0] - node.lo[0]) >= (node.hi[1] - node.lo[1]) ? 0 : 1;
+  const int mid = begin + (end - begin) / 2;
+  std::nth_element(entries_.begin() + begin, entries_.begin() + mid, entries_.begin() + end,
+                   [axis](const Entry& a, const Entry& b) {
+                     return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.id < b.id);
+                   });
+  node.left = build(begin, mid, self);
+  node.right = build(mid, end, self);
+  nodes_[static_cast<size_t>(self)] = node;
+  return self;
+}
+
+std::vector<int> PointIndex::treeOrder() const {
+  std::vector<int> ids;
+  ids.reserve(entries_.size());
+  for (const Entry& e : entries_) ids.push_back(e.id);
+  return ids;
+}
+
+void PointIndex::remove(int id) {
+  if (!live_[static_cast<size_t>(id)]) return;
+  live_[static_cast<size_t>(id)] = 0;
+  for (int n = leafOf_[static_cast<size_t>(id)]; n >= 0; n = nodes_[static_cast<size_t>(n)].parent)
+    --nodes_[static_cast<size_t>(n)].live;
+}
+
+double PointIndex::boxDist2(const Node& n, const Vec2& q) {
+  const double dx = std::max({n.lo[0] - q.x(), 0.0, q.x() - n.hi[0]});
+  const double dy = std::max({n.lo[1] - q.y(), 0.0, q.y() - n.hi[1]});
+  return dx * dx + dy * dy;
+}
+
+void PointIndex::Best::offer(double dist2, int pid) {
+  if (dist2 > limit()) return;
+  // Insertion by (distance, id)
+  int at = count;
+  while (at > 0 && (d2[at - 1] > dist2 || (d2[at - 1] == dist2 && id[at - 1] > pid))) --at;
+  if (at >= k) return;
+  const int last = std::min(count, k - 1);
+  for (int i = last; i > at; --i) {
+    d2[i] = d2[i - 1];
+    id[i] = id[i - 1];
+  }
+  d2[at] = dist2;
+  id[at] = pid;
+  count = std::min(count + 1, k);
+}
+
+void PointIndex::search(int index, const Vec2& q, Best& best) const {
+  const Node& node = nodes_[static_cast<size_t>(index)];
+  if (node.left < 0) {
+    for (int i = node.begin; i < node.end; ++i) {
+      const Entry& e = entries_[static_cast<size_t>(i)];
+      if (live_[static_cast<size_t>(e.id)]) best.offer((e.p - q).squaredNorm(), e.id);
+    }
+    return;
+  }
+  // Nearer child first; skip children that are empty or farther than the current limit
+  const Node& l = nodes_[static_cast<size_t>(node.left)];
+  const Node& r = nodes_[static_cast<size_t>(node.right)];
+  const double dl = l.live > 0 ? boxDist2(l, q) : std::numeric_limits<double>::infinity();
+  const double dr = r.live > 0 ? boxDist2(r, q) : std::numeric_limits<double>::infinity();
+  const bool leftFirst = dl <= dr;
+  const int first = leftFirst ? node.left : node.right, second = leftFirst ? node.right : node.left;
+  const double d1 = leftFirst ? dl : dr, d2 = leftFirst ? dr : dl;
+  const Node& n1 = nodes_[static_cast<size_t>(first)];
+  const Node& n2 = nodes_[static_cast<size_t>(second)];
+  if (n1.live > 0 && d1 <= best.limit()) search(first, q, best);
+  if (n2.live > 0 && d2 <= best.limit()) search(second, q, best);
+}
+
+int PointIndex::nearest(const Vec2& q, double maxDist2) const {
+  if (nodes_.empty() || nodes_[0].live == 0) return -1;
+  Best best;
+  best.bound = maxDist2;
+  search(0, q, best);
+  return best.count == 0 ? -1 : best.id[0];
+}
+
+int PointIndex::kNearest(const Vec2& q, int k, int* out) const {
+  if (nodes_.empty() || nodes_[0].live == 0 || k <= 0) return 0;
+  Best best;
+  best.k = std::min(k, kMaxK);
+  best.bound = std::numeric_limits<double>::infinity();
+  search(0, q, best);
+  std::copy(best.id, best.id + best.count, out);
+  return best.count;
+}
+
+}  // namespace hatch::detail

@@ -1,0 +1,1 @@
+hatch_test(draw_test SOURCES paths_test.cpp LIBS hatch_draw)

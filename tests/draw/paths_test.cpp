@@ -1,0 +1,254 @@
+// Path optimisation: ink preserved, travel reduced, merging, dropping, determinism, speed.
+#include "hatch/draw/paths.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <numbers>
+#include <random>
+
+namespace hatch {
+namespace {
+
+Stroke line(Vec2 a, Vec2 b) { return Stroke{{a, b}, {}}; }
+
+double lengthOf(const Stroke& s) {
+  double l = 0;
+  for (size_t i = 1; i < s.points.size(); ++i) l += (s.points[i] - s.points[i - 1]).norm();
+  return l;
+}
+
+// A wavy open polyline of n points (a sine along x), length well above 1.
+std::vector<Vec2> wave(int n) {
+  std::vector<Vec2> p;
+  for (int i = 0; i < n; ++i) {
+    const double x = 0.1 * i;
+    p.emplace_back(x + 5.0, 20.0 + 3.0 * std::sin(x));
+  }
+  return p;
+}
+
+// Cuts `poly` into `pieces` strokes sharing their cut points, reverses every other
+// piece and shuffles them.
+std::vector<Stroke> cutAndShuffle(const std::vector<Vec2>& poly, int pieces, unsigned seed) {
+  std::vector<Stroke> out;
+  const size_t n = poly.size();
+  for (int k = 0; k < pieces; ++k) {
+    const size_t a = k * (n - 1) / pieces, b = (k + 1) * (n - 1) / pieces;
+    Stroke s;
+    s.points.assign(poly.begin() + static_cast<long>(a), poly.begin() + static_cast<long>(b) + 1);
+    if (k % 2 == 1) std::reverse(s.points.begin(), s.points.end());
+    out.push_back(s);
+  }
+  std::mt19937 rng(seed);
+  std::shuffle(out.begin(), out.end(), rng);
+  return out;
+}
+
+// rows x cols horizontal segments of length 0.8 on a unit grid, shuffled, random direction.
+Layer shuffledGrid(int rows, int cols, unsigned seed) {
+  Layer layer = makeLayer(LayerRole::Hatch, 0.3);
+  std::mt19937 rng(seed);
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < cols; ++c) {
+      Stroke s = line(Vec2(c + 0.1, r + 0.5), Vec2(c + 0.9, r + 0.5));
+      if (rng() % 2) std::reverse(s.points.begin(), s.points.end());
+      layer.strokes.push_back(s);
+    }
+  std::shuffle(layer.strokes.begin(), layer.strokes.end(), rng);
+  return layer;
+}
+
+TEST(Paths, EmptyLayerStaysEmpty) {
+  Layer layer = makeLayer(LayerRole::Outline, 0.35);
+  optimizePaths(layer, PathParams{});
+  EXPECT_TRUE(layer.strokes.empty());
+  const PathStats st = measurePaths(layer);
+  EXPECT_EQ(st.strokes, 0u);
+  EXPECT_EQ(st.ink, 0.0);
+  EXPECT_EQ(st.travel, 0.0);
+}
+
+TEST(Paths, MeasureCountsInkAndTravelFromOrigin) {
+  Layer layer;
+  layer.strokes = {line({0, 0}, {3, 4}), Stroke{{{6, 8}, {6, 9}, {7, 9}}, {}}};
+  const PathStats st = measurePaths(layer);
+  EXPECT_EQ(st.strokes, 2u);
+  EXPECT_NEAR(st.ink, 5.0 + 2.0, 1e-12);
+  EXPECT_NEAR(st.travel, 0.0 + 5.0, 1e-12);  // (0,0)->(0,0), then (3,4)->(6,8)
+}
+
+TEST(Paths, MergeRejoinsPolylineCutIntoReversedPieces) {
+  const std::vector<Vec2> poly = wave(301);
+  const double original = lengthOf(Stroke{poly, {}});
+  for (const int pieces : {2, 7, 30}) {
+    Layer layer = makeLayer(LayerRole::Outline, 0.35);
+    layer.strokes = cutAndShuffle(poly, pieces, 11u + pieces);
+    PathParams params;
+    params.mergeTolerance = 1e-6;
+    optimizePaths(layer, params);
+    ASSERT_EQ(layer.strokes.size(), 1u) << pieces << " pieces";
+    const Stroke& s = layer.strokes[0];
+    ASSERT_EQ(s.points.size(), poly.size()) << "joint points must be stored once";
+    EXPECT_NEAR(lengthOf(s), original, 1e-9);
+    // The merged stroke is the original polyline, forwards or backwards
+    const bool forward = s.points.front() == poly.front();
+    for (size_t i = 0; i < poly.size(); ++i)
+      ASSERT_EQ(s.points[i], forward ? poly[i] : poly[poly.size() - 1 - i]) << "point " << i;
+    EXPECT_TRUE(s.widths.empty());
+  }
+}
+
+TEST(Paths, MergeBridgesGapsWithinToleranceOnly) {
+  // Three collinear unit segments with 0.01 gaps; one far segment with a 0.2 gap
+  Layer layer = makeLayer(LayerRole::Outline, 0.35);
+  layer.strokes = {line({0, 0}, {1, 0}), line({2.01, 0}, {1.01, 0}), line({2.02, 0}, {3.02, 0}),
+                   line({3.22, 0}, {4.22, 0})};
+  const double before = measurePaths(layer).ink;
+  PathParams params;
+  params.mergeTolerance = 0.05;
+  optimizePaths(layer, params);
+  ASSERT_EQ(layer.strokes.size(), 2u);
+  const PathStats after = measurePaths(layer);
+  // Two joints bridged: ink grows by exactly the two gaps
+  EXPECT_NEAR(after.ink, before + 0.02, 1e-9);
+  std::vector<size_t> sizes = {layer.strokes[0].points.size(), layer.strokes[1].points.size()};
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes[0], 2u);
+  EXPECT_EQ(sizes[1], 6u);
+}
+
+TEST(Paths, MergeKeepsPerPointWidthsConsistent) {
+  Layer layer = makeLayer(LayerRole::Hatch, 0.25);
+  Stroke tapered{{{0, 0}, {1, 0}, {2, 0}}, {0.1, 0.5, 0.9}};
+  Stroke plain{{{4, 0}, {3, 0}, {2, 0}}, {}};  // reversed, meets tapered's end
+  layer.strokes = {plain, tapered};
+  optimizePaths(layer, PathParams{});
+  ASSERT_EQ(layer.strokes.size(), 1u);
+  const Stroke& s = layer.strokes[0];
+  ASSERT_EQ(s.points.size(), 5u);
+  ASSERT_EQ(s.widths.size(), s.points.size());
+  for (size_t i = 0; i < s.points.size(); ++i) {
+    const double x = s.points[i].x();
+    const double expected = x <= 2.0 ? 0.1 + 0.4 * x : 0.25;
+    if (x == 2.0) {
+      EXPECT_TRUE(s.widths[i] == 0.9 || s.widths[i] == 0.25) << s.widths[i];
+    } else {
+      EXPECT_NEAR(s.widths[i], expected, 1e-12) << "x = " << x;
+    }
+  }
+}
+
+TEST(Paths, MinLengthDropsShortStrokesAfterMerging) {
+  Layer layer = makeLayer(LayerRole::Hatch, 0.3);
+  layer.strokes = {line({0, 0}, {0.1, 0}),   line({10, 0}, {10.3, 0}), line({20, 0}, {20.6, 0}),
+                   line({30, 0}, {31, 0}),    line({40, 0}, {40.3, 0}), line({40.3, 0}, {40.6, 0}),
+                   Stroke{{{50, 0}}, {}}};  // a single point: no ink, always dropped
+  PathParams params;
+  params.minLength = 0.5;
+  params.mergeTolerance = 1e-9;
+  optimizePaths(layer, params);
+  const PathStats st = measurePaths(layer);
+  EXPECT_EQ(st.strokes, 3u);  // 0.6, 1.0 and the two 0.3 pieces merged into 0.6
+  EXPECT_NEAR(st.ink, 0.6 + 1.0 + 0.6, 1e-9);
+  for (const Stroke& s : layer.strokes) EXPECT_GE(lengthOf(s), 0.5 - 1e-12);
+}
+
+TEST(Paths, ShuffledGridTravelDropsToNearLowerBound) {
+  Layer layer = shuffledGrid(100, 100, 7u);
+  const PathStats before = measurePaths(layer);
+  PathParams params;
+  params.mergeTolerance = 0.05;  // grid gaps are 0.2: nothing merges
+  Layer greedy = layer;
+  PathParams greedyParams = params;
+  greedyParams.improvePasses = 0;
+  optimizePaths(greedy, greedyParams);
+  optimizePaths(layer, params);
+  const PathStats g = measurePaths(greedy), after = measurePaths(layer);
+  // Every stroke after the first needs a jump of at least the 0.2 gap
+  const double lowerBound = 0.2 * (before.strokes - 1);
+  std::printf("[ paths ] grid 100x100: travel before %.1f, greedy %.1f, greedy+2opt %.1f (lower bound %.1f), "
+              "ink %.3f -> %.3f\n",
+              before.travel, g.travel, after.travel, lowerBound, before.ink, after.ink);
+  EXPECT_EQ(after.strokes, before.strokes);
+  EXPECT_NEAR(after.ink, before.ink, 1e-6);
+  EXPECT_LE(after.travel, g.travel + 1e-9);
+  EXPECT_LT(after.travel, 0.01 * before.travel);
+  EXPECT_LT(after.travel, 1.6 * lowerBound);
+}
+
+// Canonical key of a stroke regardless of direction, for multiset comparison.
+std::vector<double> strokeKey(const Stroke& s) {
+  std::vector<Vec2> p = s.points;
+  if (std::lexicographical_compare(p.back().data(), p.back().data() + 2, p.front().data(), p.front().data() + 2))
+    std::reverse(p.begin(), p.end());
+  std::vector<double> k;
+  for (const Vec2& v : p) k.insert(k.end(), {v.x(), v.y()});
+  return k;
+}
+
+TEST(Paths, OrderingIsAPermutationWithReversalAndDeterministic) {
+  std::mt19937 rng(3u);
+  std::uniform_real_distribution<double> u(0.0, 200.0), d(-2.0, 2.0);
+  Layer layer = makeLayer(LayerRole::Cross, 0.3);
+  for (int i = 0; i < 3000; ++i) {
+    const Vec2 a(u(rng), u(rng));
+    layer.strokes.push_back(Stroke{{a, a + Vec2(d(rng), d(rng)), a + Vec2(d(rng), d(rng))}, {0.1, 0.2, 0.3}});
+  }
+  PathParams params;
+  params.mergeTolerance = -1;  // no merging: output must be the same strokes
+  Layer a = layer, b = layer;
+  optimizePaths(a, params);
+  optimizePaths(b, params);
+  ASSERT_EQ(a.strokes.size(), layer.strokes.size());
+  for (size_t i = 0; i < a.strokes.size(); ++i) {
+    ASSERT_EQ(a.strokes[i].points, b.strokes[i].points) << "not deterministic at " << i;
+    ASSERT_EQ(a.strokes[i].widths, b.strokes[i].widths);
+    // widths travel with their points when a stroke is reversed
+    const bool reversed = a.strokes[i].widths.front() > a.strokes[i].widths.back();
+    EXPECT_EQ(a.strokes[i].widths.front(), reversed ? 0.3 : 0.1);
+  }
+  std::vector<std::vector<double>> in, out;
+  for (const Stroke& s : layer.strokes) in.push_back(strokeKey(s));
+  for (const Stroke& s : a.strokes) out.push_back(strokeKey(s));
+  std::sort(in.begin(), in.end());
+  std::sort(out.begin(), out.end());
+  EXPECT_EQ(in, out);
+  const PathStats before = measurePaths(layer), after = measurePaths(a);
+  std::printf("[ paths ] 3000 random strokes: travel %.1f -> %.1f\n", before.travel, after.travel);
+  EXPECT_LT(after.travel, 0.1 * before.travel);
+}
+
+TEST(Paths, HundredThousandStrokesOrderWellUnderASecond) {
+  // Hatch-like: 100k short parallel segments over a 300 x 300 page, shuffled
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> u(0.0, 300.0), len(0.5, 3.0);
+  Layer layer = makeLayer(LayerRole::Hatch, 0.3);
+  for (int i = 0; i < 100000; ++i) {
+    const Vec2 a(u(rng), u(rng));
+    const double t = std::numbers::pi / 4;
+    layer.strokes.push_back(line(a, a + len(rng) * Vec2(std::cos(t), std::sin(t))));
+  }
+  const PathStats before = measurePaths(layer);
+  // CPU time of this (single-threaded) call: the build machine is shared, wall time is noisy
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
+  optimizePaths(layer, PathParams{});
+  const double seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const PathStats after = measurePaths(layer);
+  std::printf("[ paths ] 100k strokes: %.3f s CPU (%.3f s wall), strokes %zu -> %zu, travel %.0f -> %.0f, ink %.1f -> %.1f\n",
+              seconds, wall, before.strokes, after.strokes, before.travel, after.travel, before.ink, after.ink);
+  EXPECT_LT(seconds, 1.0);
+  EXPECT_LT(after.travel, 0.02 * before.travel);
+  // Merging only bridges gaps below the tolerance: ink changes by < tol per joint
+  EXPECT_GE(after.ink, before.ink - 1e-6);
+  EXPECT_LE(after.ink, before.ink + 0.05 * static_cast<double>(before.strokes - after.strokes) + 1e-6);
+}
+
+}  // namespace
+}  // namespace hatch
