@@ -56,3 +56,7 @@ endif()
 if(HATCH_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# Measurement tools (not installed): the field comparison of the README.
+add_executable(compare_fields tools/compare_fields.cpp)
+target_link_libraries(compare_fields PRIVATE hatch::core nanoflann::nanoflann)
