@@ -97,18 +97,24 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
   Layer outline = scene.outline;
   layers[1] = &outline;
   Json perLayer = Json::object();
+  PathStats total;
   for (int pen = 1; pen <= 4; ++pen) {
     Layer& layer = *layers[pen];
     if (!wanted(p, static_cast<LayerRole>(pen))) continue;
     Json j = Json::object();
     j["before"] = pathJson(measurePaths(layer));
     optimizePaths(layer, paths);
-    j["after"] = pathJson(measurePaths(layer));
+    PathStats after = measurePaths(layer);
+    j["after"] = pathJson(after);
+    total.strokes += after.strokes;
+    total.ink += after.ink;
+    total.travel += after.travel;
     perLayer[layer.name] = j;
     drawing.layers.push_back(std::move(layer));
   }
   if (stats) {
     (*stats)["layers"] = perLayer;
+    (*stats)["total"] = pathJson(total);
     (*stats)["illustration"] = ill.stats;
   }
   return drawing;
@@ -121,7 +127,7 @@ Illustration illustrateScene(const RenderParams& p, const Scene& scene, const Pa
 }
 
 // The direction field: the SPH flow (paper section 3.1) or one of the baselines.
-ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet particles, Json& stats,
+ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet particles, Json& stats, Logger* log,
                          const std::function<void(int, const Drawing&)>& onFrame) {
   SphParams sph = p.sph;
   sph.gravityDirection = scene.camera.forward;  // gravity along the view (paper, section 5)
@@ -148,6 +154,10 @@ ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet 
   j["max_density_error"] = r.maxDensityError;
   j["sloshing"] = r.sloshing;
   j["neighbour_rebuilds"] = r.neighbourRebuilds;
+  j["alignment_with_projected_gravity"] = r.alignment;
+  if (r.sloshing)
+    logWarn(log, "the flow sloshed from step " + std::to_string(r.sloshingStep) +
+                     " on: fewer --steps give hatching that follows the view");
   return solver.particles();
 }
 
@@ -199,7 +209,7 @@ RenderResult render(const std::string& modelPath, const RenderParams& params, Lo
   timer.lap("seed");
 
   // Run SPH (or a baseline field)
-  particles = computeField(params, scene, std::move(particles), stats, onFrame);
+  particles = computeField(params, scene, std::move(particles), stats, log, onFrame);
   timer.lap("field");
 
   // Fields, tone, visibility, strokes
