@@ -2,6 +2,15 @@
 // Writers: SVG (our own, plotter-ready), PDF and PNG (cairo), chosen by extension.
 // Every file is written atomically: temporary file in the same folder + rename,
 // so a failed run leaves no file and never truncates an existing one.
+//
+// Input: a Drawing in drawing units (draw/drawing.h: y down, origin top-left).
+// Physical size = Drawing::width/height x inchesPerUnit(unit). Layers are written
+// in order; an empty layer is still declared in SVG (so plotter tools see every
+// pen) and simply draws nothing in PDF/PNG. Strokes with fewer than two points
+// are skipped. A drawing with no layers gives a blank page.
+// Errors: Error(Usage) for an unknown extension, a non-positive or non-finite page
+// size or a PNG over 32767 pixels a side; Error(Runtime) for a non-finite point;
+// Error(Output, path, cause) when the file cannot be written.
 
 #include <string>
 #include <vector>
@@ -11,8 +20,8 @@
 namespace hatch {
 
 struct OutputOptions {
-  double dpi = 96;        // PNG resolution
-  int precision = 3;      // SVG: decimals of every coordinate
+  double dpi = 96;        // PNG resolution, pixels per inch
+  int precision = 3;      // SVG: decimals of every coordinate (clamped to 0..12)
 };
 
 enum class OutputFormat { Svg, Pdf, Png };
@@ -20,12 +29,37 @@ enum class OutputFormat { Svg, Pdf, Png };
 OutputFormat outputFormatFor(const std::string& path);
 
 void writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
+// The SVG document: root-level Inkscape layer groups (label "<pen> <name>") carrying
+// fill/stroke attributes, one <path> of straight segments per stroke, numbers with
+// options.precision decimals (trailing zeros trimmed, no "-0", locale-independent),
+// no dates, stable order. Per-point widths are ignored (one pen per layer).
 std::string svgString(const Drawing& drawing, const OutputOptions& options);
-// Writes `text` to `path` atomically (used for --camera-out too).
+// The PDF (page in points, 1 pt = 1/72 in) and PNG (white background, pixel size =
+// physical size x options.dpi) file contents, drawn with cairo: round caps and
+// joins; per-point widths drawn segment by segment with each segment's average
+// width. The PDF has no creation date (byte-identical run to run) and carries the
+// title and description as Title and Subject metadata.
+std::string pdfBytes(const Drawing& drawing, const OutputOptions& options);
+std::string pngBytes(const Drawing& drawing, const OutputOptions& options);
+// Writes `text` to `path` atomically (used for --camera-out too): a temporary
+// ".<name>.tmp-<pid>-<random>" in the same directory, fsync, rename. On failure the
+// temporary is removed, an existing `path` is left untouched, and Error(Output,
+// path, cause) says why (missing directory, parent not a directory, permission,
+// target is a directory, disk full...).
 void writeFileAtomic(const std::string& path, const std::string& text);
 
+// SVG number: `precision` decimals (0..12), trailing zeros and a bare "." trimmed,
+// "-0" written as "0". Throws Error(Runtime) for NaN or infinity.
+std::string formatNumber(double value, int precision);
+// XML text/attribute escaping of & < > " ' ; characters XML 1.0 forbids (C0
+// controls other than tab/LF/CR) are dropped, invalid UTF-8 becomes U+FFFD.
+std::string xmlEscape(const std::string& text);
+
 // An 8-bit grey raster of the drawing (255 = paper, 0 = ink), row-major, for tests
-// and quality checks. `pixelsPerUnit` pixels per drawing unit.
+// and quality checks. `pixelsPerUnit` pixels per drawing unit; cols/rows =
+// round(width/height x pixelsPerUnit), at least 1. Drawn exactly like the PNG
+// (same cairo path code, antialiased coverage: 255 - 255 x covered fraction), so
+// sum(255 - p) / 255 / pixelsPerUnit^2 is the inked area in square drawing units.
 struct GrayImage {
   int cols = 0, rows = 0;
   std::vector<unsigned char> pixels;

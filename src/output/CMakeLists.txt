@@ -1,0 +1,1 @@
+hatch_module(output SOURCES write.cpp svg_writer.cpp cairo_writer.cpp atomic_file.cpp DEPS hatch_draw PkgConfig::CAIRO)

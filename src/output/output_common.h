@@ -1,0 +1,27 @@
+#pragma once
+// Checks shared by the writers (internal to the output module).
+
+#include <cmath>
+#include <string>
+
+#include "hatch/core/error.h"
+#include "hatch/draw/drawing.h"
+
+namespace hatch::detail {
+
+// Throws Error(Usage) unless the page size is finite and positive and the unit known.
+inline void checkPage(const Drawing& drawing) {
+  inchesPerUnit(drawing.unit);  // throws Error(Usage) for an unknown unit
+  if (!(std::isfinite(drawing.width) && std::isfinite(drawing.height) && drawing.width > 0 && drawing.height > 0))
+    throw Error(Error::Kind::Usage, "", "the page size must be positive (got " + std::to_string(drawing.width) +
+                                            " x " + std::to_string(drawing.height) + " " + drawing.unit + ")");
+}
+
+// Throws Error(Runtime) if a point of the stroke is NaN or infinite (an upstream bug).
+inline void checkStroke(const Stroke& stroke, const Layer& layer) {
+  for (const Vec2& p : stroke.points)
+    if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+      throw Error(Error::Kind::Runtime, "", "layer '" + layerLabel(layer) + "' has a non-finite stroke point");
+}
+
+}  // namespace hatch::detail

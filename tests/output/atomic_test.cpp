@@ -1,0 +1,134 @@
+// Atomic output: failures leave nothing behind and never truncate an existing file.
+// The failures are chosen to work as root too (permission bits do not stop root).
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "hatch/core/error.h"
+#include "hatch/output/write.h"
+#include "mesh_suite.h"
+#include "sample_drawing.h"
+
+namespace hatch {
+namespace {
+
+namespace fs = std::filesystem;
+using test::readFile;
+
+std::vector<std::string> listDir(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Runs `f`, expects Error(Output) naming `path`; returns the message.
+template <class F>
+std::string expectOutputError(F f, const std::string& path) {
+  try {
+    f();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Output) << e.what();
+    EXPECT_EQ(e.file(), path);
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return "";
+}
+
+TEST(Atomic, WritesAndReplacesLeavingNoTemporaries) {
+  const std::string dir = test::tempDir("atomic-ok");
+  const std::string file = dir + "/camera.json";
+  writeFileAtomic(file, "first version, longer than the second");
+  EXPECT_EQ(readFile(file), "first version, longer than the second");
+  ::chmod(file.c_str(), 0640);
+  writeFileAtomic(file, "second");
+  EXPECT_EQ(readFile(file), "second");
+  struct stat st {};
+  ASSERT_EQ(::stat(file.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u) << "the replaced file keeps its mode";
+  writeFileAtomic(file, "");
+  EXPECT_EQ(readFile(file), "");
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"camera.json"});
+  // A bare file name goes to the current directory
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
+  writeFileAtomic("bare.txt", "x");
+  fs::current_path(cwd);
+  EXPECT_EQ(readFile(dir + "/bare.txt"), "x");
+}
+
+TEST(Atomic, MissingDirectoryThrowsAndCreatesNothing) {
+  const std::string dir = test::tempDir("atomic-missing");
+  for (const char* name : {"/no/such/dir/out.svg", "/no/out.pdf", "/no/out.png"}) {
+    const std::string path = dir + name;
+    const std::string msg = expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+    EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
+  }
+  EXPECT_TRUE(listDir(dir).empty());
+}
+
+TEST(Atomic, ParentIsAFile) {
+  const std::string dir = test::tempDir("atomic-parent-file");
+  writeFileAtomic(dir + "/plain", "I am a file");
+  const std::string path = dir + "/plain/out.svg";
+  const std::string msg = expectOutputError([&] { writeFileAtomic(path, "data"); }, path);
+  EXPECT_NE(msg.find("not a directory"), std::string::npos) << msg;
+  EXPECT_EQ(readFile(dir + "/plain"), "I am a file");
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"plain"});
+}
+
+TEST(Atomic, TargetIsADirectory) {
+  const std::string dir = test::tempDir("atomic-target-dir");
+  fs::create_directory(dir + "/out.svg");
+  writeFileAtomic(dir + "/out.svg/inside", "keep");
+  const std::string path = dir + "/out.svg";
+  const std::string msg = expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+  EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
+  EXPECT_TRUE(fs::is_directory(path));
+  EXPECT_EQ(readFile(dir + "/out.svg/inside"), "keep");
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"out.svg"});
+}
+
+TEST(Atomic, FailedWriteNeverTruncatesTheExistingFile) {
+  // A file-size limit makes write() fail with EFBIG part-way, even for root
+  const std::string dir = test::tempDir("atomic-efbig");
+  const std::string path = dir + "/drawing.svg";
+  const std::string old = "<svg>the previous drawing</svg>";
+  writeFileAtomic(path, old);
+  struct rlimit saved {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  struct rlimit small = saved;
+  small.rlim_cur = 1024;  // the sample SVG is ~3.4 kB
+  auto previous = ::signal(SIGXFSZ, SIG_IGN);  // else the kernel kills the process
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  const std::string msg =
+      expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  ::signal(SIGXFSZ, previous);
+  EXPECT_NE(msg.find("write failed"), std::string::npos) << msg;
+  EXPECT_EQ(readFile(path), old);
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"drawing.svg"}) << "temporary left behind";
+  // And the same write succeeds once the limit is gone
+  writeDrawing(test::sampleDrawing(), path, OutputOptions{});
+  EXPECT_GT(readFile(path).size(), 1024u);
+}
+
+TEST(Atomic, ReadOnlyDirectoryGivesAClearMessage) {
+  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permission bits do not stop writes";
+  const std::string dir = test::tempDir("atomic-readonly");
+  writeFileAtomic(dir + "/existing.svg", "old");
+  ::chmod(dir.c_str(), 0555);
+  const std::string path = dir + "/existing.svg";
+  const std::string msg = expectOutputError([&] { writeFileAtomic(path, "new"); }, path);
+  ::chmod(dir.c_str(), 0755);
+  EXPECT_NE(msg.find("ermission"), std::string::npos) << msg;
+  EXPECT_EQ(readFile(path), "old");
+}
+
+}  // namespace
+}  // namespace hatch
