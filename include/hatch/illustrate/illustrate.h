@@ -39,7 +39,15 @@ struct IllustrationParams {
   double spacing = 1.2;           // d_sep in midtones; shadows use spacing / 2 (and cross)
   double testRatio = 0.5;         // d_test = testRatio x d_sep
   double minLength = 1.5;         // no line shorter than this
-  double depthTolerance = -1;     // model units; < 0: automatic
+  double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
+  double lineStep = 0.3;          // drawing-space length of one integration step
+  double taperLength = 1.0;       // the line width ramps from taperMin x pen to the full pen over this length
+  double taperMin = 0.35;         // width at a line end, fraction of the pen (PDF/PNG only)
+  // Not lengths:
+  double depthTolerance = -1;     // model units; < 0: automatic (2e-3 x bounding-box diagonal plus
+                                  // the depth slope over 1.5 depth-buffer pixels at grazing angles)
+  int fieldNeighbours = 12;       // particles averaged by the field interpolation (cross_field.h)
+  double minCoherence = 0.2;      // lines stop where the interpolated field is this incoherent (singularities)
 };
 
 struct Illustration {
@@ -47,6 +55,13 @@ struct Illustration {
   Json stats = Json::object();    // counts the stage wants in --stats
 };
 
+// The whole stage: fields (cross_field.h), tone (tone.h), visibility (stroke_visibility.h)
+// and strokes in the chosen style (paper_strokes.h or hatch_lines.h), in drawing
+// coordinates (Camera::toDrawing x, y). Layers: hatch (pen 2, direction field),
+// cross (pen 3, cross field), silhouette (pen 4, thick strokes of both fields).
+// Empty particle sets or soups give empty layers. Throws Error(Usage) on invalid
+// params (theta1 <= theta2, non-positive lengths, passes < 1).
+// Bit-identical output for any OpenMP thread count.
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
                         const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params);
 

@@ -1,0 +1,68 @@
+#pragma once
+// The direction and cross fields (paper section 4, "Velocity field on surfaces" and
+// "Constructing cross field"), evaluated anywhere on the surface.
+//   direction: v_tan, taken without orientation or magnitude (a direction field);
+//   cross:     b = v_tan x n_T (or x n_i, eq. 7, with NormalSource::Sph).
+// At a particle the fields are the particle's own (fieldAtParticle). Elsewhere
+// (fieldAt) they come from the `neighbours` nearest particles (nanoflann kd-tree):
+// the kernel-weighted structure tensor sum w_j u_j u_j^T of the particles' unit
+// velocities u_j projected to the local tangent plane, whose principal eigenvector
+// is the direction. The tensor is blind to the sign of u_j, so opposite-pointing
+// neighbours of an unoriented field reinforce instead of cancelling. The weight is
+// w_j = (1 - r_j^2 / R^2)^2 with R the distance of the (neighbours+1)-th particle
+// (so the field is continuous in p), times |n . n_j| so particles across a crease
+// or a thin gap count less. Coherence (lambda1 - lambda2) / (lambda1 + lambda2) in
+// [0, 1] is 0 where the field is undefined (no velocity, a singularity).
+// All positions and vectors are model coordinates; thread-safe (const queries).
+
+#include <memory>
+
+#include "hatch/core/types.h"
+#include "hatch/illustrate/illustrate.h"
+#include "hatch/sph/particles.h"
+
+namespace hatch {
+
+class TriangleIndex;
+
+struct FieldFrame {
+  Vec3 normal = Vec3::Zero();     // unit surface normal used for tone and the cross field (unoriented)
+  Vec3 direction = Vec3::Zero();  // unit tangent: the hatching direction (sign arbitrary)
+  Vec3 cross = Vec3::Zero();      // unit tangent: direction x normal
+  double coherence = 0.0;         // [0, 1]; 0: undefined (direction and cross are then zero)
+};
+
+class CrossField {
+ public:
+  // Keeps copies of what it needs. With NormalSource::Sph and an empty
+  // particles.sphNormal, falls back to triangle normals (usesSphNormals() is false).
+  // An empty particle set is valid: every query is undefined (coherence 0).
+  CrossField(const ParticleSet& particles, const TriangleIndex& surface, NormalSource normals,
+             int neighbours = 12);
+  ~CrossField();
+  CrossField(CrossField&&) noexcept;
+  CrossField& operator=(CrossField&&) noexcept;
+
+  size_t size() const;
+  bool usesSphNormals() const;
+
+  // Unit normal of particle i: n_T, or eq. (7) sign-aligned with n_T.
+  Vec3 particleNormal(size_t i) const;
+  // The particle's own fields (the paper's per-particle vectors).
+  FieldFrame fieldAtParticle(size_t i) const;
+  // Unit normal at surface point p lying on `triangle`: n_T, or the interpolated eq. (7).
+  Vec3 normalAt(const Vec3& p, int triangle) const;
+  // Interpolated fields at surface point p on `triangle`.
+  FieldFrame fieldAt(const Vec3& p, int triangle) const;
+  // Interpolated fields at p in the tangent plane of the given unit normal.
+  FieldFrame fieldAt(const Vec3& p, const Vec3& normal) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Unit tangent frame (e1, e2) of a unit normal, deterministic in n.
+void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2);
+
+}  // namespace hatch

@@ -1,0 +1,36 @@
+#pragma once
+// Style `lines` (past the paper): continuous hatching curves traced through the
+// interpolated fields on the surface, evenly spaced in the drawing (Jobard & Lefer
+// 1997, "Creating evenly-spaced streamlines of arbitrary density").
+//   Tracing: RK2 (midpoint) in model space; every position is snapped back to the
+//   surface with TriangleIndex::closest and the direction re-taken in the tangent
+//   plane there (CrossField::fieldAt), its sign kept consistent along the curve.
+//   The model step is chosen so one step moves about lineStep in the drawing (at
+//   most half the particle spacing). Each sample is projected with Camera::toDrawing.
+//   Spacing (drawing units): a line starts only where no line of its family is
+//   closer than d_sep and stops where one is closer than d_test = testRatio x d_sep
+//   (a uniform drawing grid answers the queries). Passes, in order:
+//     1. direction field, d_sep = spacing,       where the tone is midtone or darker
+//     2. direction field, d_sep = spacing / 2,   in shadows (between the lines of 1)
+//     3. cross field,     d_sep = crossSpacing,  in shadows (its own grid)
+//   Lines stop where the tone leaves their pass's levels, at occlusions and off the
+//   surface (StrokeVisibility), at boundaries (snapping jumps), at field
+//   singularities (coherence < minCoherence) and when they close on themselves.
+//   Parts in the silhouette band go to the silhouette layer, thick; the rest is
+//   tapered at the line's ends. Lines shorter than minLength are dropped.
+//   Seeds: first the JL candidates at +-d_sep beside the lines already traced
+//   (breadth first), then a scanline over the drawing at d_sep / 2, each seed
+//   unprojected to the visible surface (StrokeVisibility::surfaceAt). Fully
+//   sequential and deterministic.
+
+#include "hatch/illustrate/illustrate.h"
+#include "hatch/illustrate/strokes.h"
+
+namespace hatch {
+
+// Appends to out.hatch, out.cross, out.silhouette; out.stats gets "lines"
+// (traced, kept, too_short per pass) and "samples_cut" (samples where a line stopped
+// because it became hidden or left the visible surface).
+void hatchLines(const IllustrationContext& ctx, Illustration& out);
+
+}  // namespace hatch

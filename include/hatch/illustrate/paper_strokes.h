@@ -1,0 +1,22 @@
+#pragma once
+// Style `paper` (paper section 4, "Surface art style rules", Figure 6): at every
+// visible particle one straight segment of segmentLength (drawing units after the
+// mm conversion) along the projection of its v_tan (midtones and darker) and one
+// along its b = v_tan x n_T (shadows and silhouettes), centred on the particle.
+// Silhouette-level segments go to the silhouette layer, drawn thick.
+// A segment is the projection of the 3D tangent line through the particle; each of
+// its samples is kept only while that tangent point stays on the visible surface
+// (within the StrokeVisibility tolerance of the closest surface point, covered and
+// not hidden), so segments stop at occlusions and at the silhouette.
+
+#include "hatch/illustrate/illustrate.h"
+#include "hatch/illustrate/strokes.h"
+
+namespace hatch {
+
+// Fills out.hatch, out.cross, out.silhouette (appending) and out.stats
+// ("particles": per-level counts, "hidden", "undefined_field"; "samples_cut").
+// Particles are visited in index order; the result does not depend on threads.
+void paperStrokes(const IllustrationContext& ctx, Illustration& out);
+
+}  // namespace hatch

@@ -1,0 +1,48 @@
+#pragma once
+// What every stroke style shares: the inputs of the stage gathered in one context,
+// and turning a drawing-space polyline into layer strokes (taper, thick passes).
+// Points are drawing coordinates (Camera::toDrawing x, y); lengths drawing units.
+
+#include <vector>
+
+#include "hatch/core/types.h"
+#include "hatch/draw/drawing.h"
+#include "hatch/illustrate/cross_field.h"
+#include "hatch/illustrate/illustrate.h"
+#include "hatch/illustrate/stroke_visibility.h"
+
+namespace hatch {
+
+struct IllustrationContext {
+  const TriangleSoup& soup;
+  const TriangleIndex& surface;
+  const ParticleSet& particles;
+  const Camera& camera;
+  const DepthBuffer& depth;
+  const IllustrationParams& params;
+  const CrossField& field;
+  const StrokeVisibility& visibility;
+  double mm(double lengthMm) const { return lengthMm * params.unitsPerMm; }  // paper mm -> drawing units
+};
+
+double polylineLength(const std::vector<Vec2>& points);
+
+// The polyline moved sideways by `offset` drawing units (left of the direction of
+// travel is positive), each vertex along the mean normal of its two segments.
+std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset);
+
+// Width per point: taperMin x width at both ends, rising (smoothstep) to `width`
+// over taperLength of arc length.
+std::vector<double> taperedWidths(const std::vector<Vec2>& points, double width, const IllustrationParams& params);
+
+// Appends `points` (>= 2 of them; fewer: nothing) to `layer`.
+//   thin:  one stroke; with `taper`, widths ramp from taperMin x pen at the ends to
+//          the pen over taperLength (PDF/PNG; the plotter ignores widths).
+//   thick: silhouettePasses strokes of pen width offset side by side so that together
+//          they span silhouetteWidth (the plotter draws the thickness as passes, and
+//          PDF/PNG show the same); with one pass, one stroke whose widths are
+//          silhouetteWidth.
+void emitStroke(Layer& layer, const std::vector<Vec2>& points, bool thick, bool taper,
+                const IllustrationParams& params);
+
+}  // namespace hatch

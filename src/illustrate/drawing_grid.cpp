@@ -1,0 +1,49 @@
+// Uniform drawing-space grid for the Jobard & Lefer (1997) separation tests.
+#include "drawing_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hatch::detail {
+
+DrawingGrid::DrawingGrid(double width, double height, double cell) {
+  cell_ = cell > 0.0 ? cell : 1.0;
+  cols_ = std::clamp(static_cast<int>(std::ceil(std::max(width, cell_) / cell_)), 1, 1 << 14);
+  rows_ = std::clamp(static_cast<int>(std::ceil(std::max(height, cell_) / cell_)), 1, 1 << 14);
+  cell_ = std::max(cell_, std::max(width / cols_, height / rows_));
+  cells_.resize(static_cast<size_t>(cols_) * rows_);
+}
+
+int DrawingGrid::cellOf(double v, int n) const {
+  if (!(v > 0.0)) return 0;  // also NaN
+  return std::min(n - 1, static_cast<int>(v / cell_));
+}
+
+size_t DrawingGrid::index(const Vec2& p) const {
+  return static_cast<size_t>(cellOf(p.y(), rows_)) * cols_ + cellOf(p.x(), cols_);
+}
+
+void DrawingGrid::insert(const Vec2& p, int line, double arc) { cells_[index(p)].push_back({p, line, arc}); }
+
+bool DrawingGrid::near(const Vec2& p, double r, int line, double arc, double arcGap) const {
+  const double r2 = r * r;
+  const int x0 = cellOf(p.x() - r, cols_), x1 = cellOf(p.x() + r, cols_);
+  const int y0 = cellOf(p.y() - r, rows_), y1 = cellOf(p.y() + r, rows_);
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x)
+      for (const Entry& e : cells_[static_cast<size_t>(y) * cols_ + x]) {
+        if ((e.p - p).squaredNorm() >= r2) continue;
+        if (e.line == line && std::abs(e.arc - arc) < arcGap) continue;
+        return true;
+      }
+  return false;
+}
+
+void DrawingGrid::removeLast(int line, const std::vector<Vec2>& points) {
+  for (const Vec2& p : points) {
+    auto& c = cells_[index(p)];
+    while (!c.empty() && c.back().line == line) c.pop_back();
+  }
+}
+
+}  // namespace hatch::detail

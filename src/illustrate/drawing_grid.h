@@ -1,0 +1,39 @@
+#pragma once
+// A uniform grid over the drawing holding the samples of the hatching lines traced
+// so far, for the Jobard & Lefer (1997) distance tests. Internal to illustrate.
+// Coordinates and distances are drawing units; points outside the drawing fall in
+// the border cells. Queries are exact (every sample within the radius is seen).
+
+#include <vector>
+
+#include "hatch/core/types.h"
+
+namespace hatch::detail {
+
+class DrawingGrid {
+ public:
+  DrawingGrid(double width, double height, double cell);
+
+  void insert(const Vec2& p, int line, double arc);
+  // Some sample closer than r to p, ignoring the samples of `line` whose arc length
+  // differs from `arc` by less than `arcGap` (a line's own recent samples).
+  bool near(const Vec2& p, double r, int line, double arc, double arcGap) const;
+  // Removes the samples of `line` inserted at `points`; `line` must be the last line
+  // inserted (its samples are then the tails of their cells).
+  void removeLast(int line, const std::vector<Vec2>& points);
+
+ private:
+  struct Entry {
+    Vec2 p;
+    int line;
+    double arc;
+  };
+  int cellOf(double v, int n) const;
+  size_t index(const Vec2& p) const;
+
+  int cols_ = 1, rows_ = 1;
+  double cell_ = 1.0;
+  std::vector<std::vector<Entry>> cells_;
+};
+
+}  // namespace hatch::detail

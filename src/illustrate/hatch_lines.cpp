@@ -1,0 +1,263 @@
+// Style `lines`: evenly spaced hatching curves on the surface, Jobard & Lefer 1997
+// ("Creating evenly-spaced streamlines of arbitrary density"), traced through the
+// paper's direction and cross fields (section 4) and cut by its tone levels.
+#include "hatch/illustrate/hatch_lines.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "drawing_grid.h"
+#include "hatch/geometry/triangle_index.h"
+#include "hatch/illustrate/tone.h"
+
+namespace hatch {
+namespace {
+
+using detail::DrawingGrid;
+
+struct LineSample {
+  Vec3 position = Vec3::Zero();
+  int triangle = -1;
+  Vec3 dir = Vec3::Zero();  // unit tangent of the pass's field, oriented along the travel
+  Vec2 xy = Vec2::Zero();   // drawing coordinates
+  Tone tone;
+  double coherence = 0.0;
+};
+
+struct Pass {
+  const char* name;
+  bool cross;           // cross field (else direction field)
+  double dsep;          // drawing units
+  ToneLevel minLevel;   // the pass draws where tone.level >= minLevel
+  int grid;             // 0: direction-field lines, 1: cross-field lines
+  Layer* layer;
+};
+
+struct PassCounts {
+  long traced = 0, kept = 0, tooShort = 0;
+};
+
+enum Stop { kOccluded, kTone, kNear, kSingular, kBoundary, kLength, kStops };
+const char* const kStopNames[kStops] = {"occluded", "tone", "spacing", "singular", "boundary", "length"};
+
+class LineHatcher {
+ public:
+  LineHatcher(const IllustrationContext& ctx, Illustration& out);
+  void run();
+
+ private:
+  LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
+  bool allowed(const LineSample& s, const Pass& pass) const;
+  Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
+  std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
+  bool trySeed(const Vec2& xy, const Pass& pass);
+  void seedBeside(const std::vector<LineSample>& line, const Pass& pass);
+  void runPass(const Pass& pass);
+  void emit(const std::vector<LineSample>& line, const Pass& pass);
+
+  const IllustrationContext& ctx_;
+  Illustration& out_;
+  std::vector<DrawingGrid> grids_;
+  double step_ = 1.0;      // drawing units per step
+  double maxModelStep_ = 1.0;
+  double maxArc_ = 1.0;
+  int nextLine_ = 0;
+  long stops_[kStops] = {0, 0, 0, 0, 0, 0};
+  std::deque<std::vector<LineSample>> queue_;  // accepted lines whose neighbours are still to seed
+  PassCounts counts_;
+};
+
+LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ctx_(ctx), out_(out) {
+  const IllustrationParams& p = ctx.params;
+  const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
+  for (int g = 0; g < 2; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
+  step_ = std::max(1e-6, std::min(ctx.mm(p.lineStep), 0.5 * finest));
+  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * boundsDiagonal(ctx.soup);
+  maxModelStep_ = 0.5 * spacing;
+  maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
+}
+
+// Normal and tone first (cheap); the field only where the pass could draw.
+LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const {
+  LineSample s;
+  s.position = sp.position;
+  s.triangle = sp.triangle;
+  s.xy = ctx_.camera.toDrawing(sp.position).head<2>();
+  const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle);
+  s.tone = toneAt(sp.position, n, ctx_.camera, ctx_.params);
+  if (s.tone.level < pass.minLevel) return s;
+  const FieldFrame f = ctx_.field.fieldAt(sp.position, n);
+  s.coherence = f.coherence;
+  s.dir = pass.cross ? f.cross : f.direction;
+  return s;
+}
+
+bool LineHatcher::allowed(const LineSample& s, const Pass& pass) const {
+  return s.tone.level >= pass.minLevel && s.coherence >= ctx_.params.minCoherence &&
+         ctx_.visibility.visible(s.position, s.tone.view);
+}
+
+// One RK2 (midpoint) step on the surface; `next.dir` is oriented along the travel.
+Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& next) const {
+  const double eps = 1e-3 * maxModelStep_;
+  const double perModel =
+      (ctx_.camera.toDrawing(cur.position + eps * cur.dir) - ctx_.camera.toDrawing(cur.position)).head<2>().norm() /
+      eps;
+  const double h = perModel > 0.0 ? std::min(step_ / perModel, maxModelStep_) : maxModelStep_;
+  auto snapped = [&](const Vec3& q, SurfacePoint& sp) {
+    sp = ctx_.surface.closest(q);
+    return sp.triangle >= 0 && sp.distance <= 0.5 * h + ctx_.visibility.baseTolerance();
+  };
+  SurfacePoint mid, end;
+  if (!snapped(cur.position + 0.5 * h * cur.dir, mid)) return kBoundary;
+  LineSample m = evaluate(mid, pass);
+  if (m.coherence < ctx_.params.minCoherence) return m.tone.level < pass.minLevel ? kTone : kSingular;
+  if (m.dir.dot(cur.dir) < 0.0) m.dir = -m.dir;
+  if (!snapped(cur.position + h * m.dir, end)) return kBoundary;
+  next = evaluate(end, pass);
+  if (next.dir.dot(m.dir) < 0.0) next.dir = -next.dir;
+  if (next.tone.level < pass.minLevel) return kTone;
+  if (next.coherence < ctx_.params.minCoherence) return kSingular;
+  if (!ctx_.visibility.visible(next.position, next.tone.view)) return kOccluded;
+  return kStops;  // no stop
+}
+
+std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double sign, const Pass& pass, int line) {
+  std::vector<LineSample> half;
+  DrawingGrid& grid = grids_[pass.grid];
+  const double dtest = ctx_.params.testRatio * pass.dsep, gap = 2.5 * pass.dsep;
+  LineSample cur = seed;
+  cur.dir = sign * seed.dir;
+  double arc = 0.0;
+  int stagnant = 0;
+  while (true) {
+    LineSample next;
+    Stop stop = advance(cur, pass, next);
+    const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
+    if (stop == kStops && grid.near(next.xy, dtest, line, sign * (arc + moved), gap)) stop = kNear;
+    if (stop == kStops) {
+      stagnant = moved < 0.02 * step_ ? stagnant + 1 : 0;  // e.g. heading straight at the eye
+      if (arc + moved > maxArc_ || stagnant > 20) stop = kLength;
+    }
+    if (stop != kStops) {
+      ++stops_[stop];
+      return half;
+    }
+    arc += moved;
+    grid.insert(next.xy, line, sign * arc);
+    half.push_back(next);
+    cur = next;
+  }
+}
+
+void LineHatcher::runPass(const Pass& pass) {
+  counts_ = PassCounts{};
+  // Scanline seeds at d_sep / 2; the JL neighbours of each accepted line come first.
+  const double d = 0.5 * pass.dsep;
+  for (double y = 0.5 * d; y < ctx_.camera.height; y += d)
+    for (double x = 0.5 * d; x < ctx_.camera.width; x += d) {
+      if (!trySeed(Vec2(x, y), pass)) continue;
+      while (!queue_.empty()) {
+        std::vector<LineSample> line = std::move(queue_.front());
+        queue_.pop_front();
+        seedBeside(line, pass);
+      }
+    }
+  Json j = Json::object();
+  j["traced"] = counts_.traced;
+  j["kept"] = counts_.kept;
+  j["too_short"] = counts_.tooShort;
+  out_.stats["lines"][pass.name] = j;
+}
+
+bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
+  if (!(xy.x() >= 0.0 && xy.y() >= 0.0 && xy.x() <= ctx_.camera.width && xy.y() <= ctx_.camera.height)) return false;
+  DrawingGrid& grid = grids_[pass.grid];
+  if (grid.near(xy, 0.95 * pass.dsep, -1, 0.0, 0.0)) return false;
+  const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
+  if (sp.triangle < 0) return false;
+  LineSample seed = evaluate(sp, pass);
+  if (!allowed(seed, pass) || grid.near(seed.xy, 0.95 * pass.dsep, -1, 0.0, 0.0)) return false;
+  // Trace both ways from the seed.
+  const int id = nextLine_++;
+  ++counts_.traced;
+  grid.insert(seed.xy, id, 0.0);
+  std::vector<LineSample> fwd = traceHalf(seed, 1.0, pass, id);
+  std::vector<LineSample> bwd = traceHalf(seed, -1.0, pass, id);
+  std::vector<LineSample> line(bwd.rbegin(), bwd.rend());
+  line.push_back(seed);
+  line.insert(line.end(), fwd.begin(), fwd.end());
+  std::vector<Vec2> xy2(line.size());
+  for (size_t i = 0; i < line.size(); ++i) xy2[i] = line[i].xy;
+  if (polylineLength(xy2) < ctx_.mm(ctx_.params.minLength)) {
+    grid.removeLast(id, xy2);
+    ++counts_.tooShort;
+    return false;
+  }
+  ++counts_.kept;
+  emit(line, pass);
+  queue_.push_back(std::move(line));
+  return true;
+}
+
+// Jobard & Lefer's candidates: d_sep to either side of the line, every d_sep along it.
+void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pass) {
+  double since = pass.dsep;
+  for (size_t i = 0; i < line.size(); ++i) {
+    if (i > 0) since += (line[i].xy - line[i - 1].xy).norm();
+    if (since < pass.dsep) continue;
+    const Vec2 t = line[std::min(i + 1, line.size() - 1)].xy - line[i > 0 ? i - 1 : 0].xy;
+    if (t.norm() <= 0.0) continue;
+    since = 0.0;
+    const Vec2 nrm = Vec2(-t.y(), t.x()).normalized() * pass.dsep;
+    trySeed(line[i].xy + nrm, pass);
+    trySeed(line[i].xy - nrm, pass);
+  }
+}
+
+// Silhouette-band runs go thick to the silhouette layer, the rest tapered to the pass's layer.
+void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
+  std::vector<Vec2> xy(line.size());
+  for (size_t i = 0; i < line.size(); ++i) xy[i] = line[i].xy;
+  const std::vector<double> widths = taperedWidths(xy, ctx_.mm(ctx_.params.penWidth), ctx_.params);
+  size_t begin = 0;
+  while (begin + 1 < line.size()) {
+    const bool thick = line[begin].tone.level == ToneLevel::Silhouette;
+    size_t end = begin + 1;
+    while (end < line.size() && (line[end].tone.level == ToneLevel::Silhouette) == thick) ++end;
+    const size_t last = std::min(end, line.size() - 1);  // pieces share their boundary sample
+    std::vector<Vec2> pts(xy.begin() + begin, xy.begin() + last + 1);
+    if (thick) {
+      emitStroke(out_.silhouette, pts, true, false, ctx_.params);
+    } else if (pts.size() >= 2) {
+      Stroke s;
+      s.points = std::move(pts);
+      s.widths.assign(widths.begin() + begin, widths.begin() + last + 1);
+      pass.layer->strokes.push_back(std::move(s));
+    }
+    begin = last;
+  }
+}
+
+void LineHatcher::run() {
+  const IllustrationParams& p = ctx_.params;
+  const Pass passes[] = {
+      {"hatch", false, ctx_.mm(p.spacing), ToneLevel::Midtone, 0, &out_.hatch},
+      {"hatch_shadow", false, 0.5 * ctx_.mm(p.spacing), ToneLevel::Shadow, 0, &out_.hatch},
+      {"cross", true, ctx_.mm(p.crossSpacing), ToneLevel::Shadow, 1, &out_.cross},
+  };
+  out_.stats["lines"] = Json::object();
+  for (const Pass& pass : passes) runPass(pass);
+  Json stops = Json::object();
+  for (int s = 0; s < kStops; ++s) stops[kStopNames[s]] = stops_[s];
+  out_.stats["line_stops"] = stops;
+  out_.stats["samples_cut"] = stops_[kOccluded];
+}
+
+}  // namespace
+
+void hatchLines(const IllustrationContext& ctx, Illustration& out) { LineHatcher(ctx, out).run(); }
+
+}  // namespace hatch

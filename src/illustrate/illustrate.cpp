@@ -1,0 +1,90 @@
+// The illustration stage (paper section 4): fields, tone, visibility, strokes.
+#include "hatch/illustrate/illustrate.h"
+
+#include <cmath>
+
+#include "hatch/core/error.h"
+#include "hatch/geometry/triangle_index.h"
+#include "hatch/illustrate/cross_field.h"
+#include "hatch/illustrate/hatch_lines.h"
+#include "hatch/illustrate/paper_strokes.h"
+#include "hatch/illustrate/stroke_visibility.h"
+#include "hatch/illustrate/strokes.h"
+#include "hatch/illustrate/tone.h"
+
+namespace hatch {
+namespace {
+
+void validate(const IllustrationParams& p) {
+  auto usage = [](const std::string& why) { throw Error(Error::Kind::Usage, "", why); };
+  auto positive = [&](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) usage(std::string(name) + " must be positive");
+  };
+  if (!(p.theta1 > p.theta2)) usage("theta1 must be greater than theta2");
+  if (!(p.silhouetteBand >= 0.0 && p.silhouetteBand < 1.0)) usage("the silhouette band must lie in [0, 1)");
+  if (p.light && !(p.light->norm() > 0.0 && p.light->allFinite())) usage("the light direction must be non-zero");
+  positive(p.unitsPerMm, "units per mm");
+  positive(p.penWidth, "the pen width");
+  positive(p.silhouetteWidth, "the silhouette width");
+  positive(p.segmentLength, "the segment length");
+  positive(p.spacing, "the line spacing");
+  positive(p.crossSpacing, "the cross-line spacing");
+  positive(p.lineStep, "the line step");
+  if (!(p.testRatio > 0.0 && p.testRatio <= 1.0)) usage("the test ratio must lie in (0, 1]");
+  if (!(p.minLength >= 0.0)) usage("the minimum line length must be >= 0");
+  if (!(p.taperLength >= 0.0) || !(p.taperMin > 0.0 && p.taperMin <= 1.0)) usage("invalid taper");
+  if (p.silhouettePasses < 1) usage("silhouette passes must be >= 1");
+  if (p.fieldNeighbours < 1) usage("field neighbours must be >= 1");
+}
+
+// Tone level of every particle that the view can see (the lines style's statistics).
+Json particleLevels(const IllustrationContext& ctx) {
+  const long n = static_cast<long>(ctx.particles.size());
+  std::vector<int> level(static_cast<size_t>(n), -1);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const Vec3& p = ctx.particles.position[static_cast<size_t>(i)];
+    const Tone t = toneAt(p, ctx.field.particleNormal(static_cast<size_t>(i)), ctx.camera, ctx.params);
+    if (ctx.visibility.visible(p, t.view)) level[static_cast<size_t>(i)] = static_cast<int>(t.level);
+  }
+  long counts[kToneLevels + 1] = {0, 0, 0, 0, 0};
+  for (int l : level) ++counts[l + 1];
+  Json j = Json::object();
+  for (int l = 0; l < kToneLevels; ++l) j[toneLevelName(static_cast<ToneLevel>(l))] = counts[l + 1];
+  j["hidden"] = counts[0];
+  return j;
+}
+
+}  // namespace
+
+Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
+                        const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params) {
+  validate(params);
+  Illustration out;
+  out.hatch = makeLayer(LayerRole::Hatch, params.penWidth * params.unitsPerMm);
+  out.cross = makeLayer(LayerRole::Cross, params.penWidth * params.unitsPerMm);
+  out.silhouette = makeLayer(LayerRole::Silhouette, params.penWidth * params.unitsPerMm);
+  out.stats["style"] = params.style == StrokeStyle::Paper ? "paper" : "lines";
+  if (particles.size() == 0 || soup.triangles.empty()) return out;
+
+  // Fields and visibility.
+  const CrossField field(particles, surface, params.normals, params.fieldNeighbours);
+  const StrokeVisibility visibility(soup, camera, depth, params.depthTolerance);
+  const IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
+  out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
+  out.stats["depth_tolerance"] = visibility.baseTolerance();
+
+  // Strokes in the chosen style.
+  if (params.style == StrokeStyle::Paper) {
+    paperStrokes(ctx, out);
+  } else {
+    out.stats["particles"] = particleLevels(ctx);
+    hatchLines(ctx, out);
+  }
+  Json strokes = Json::object();
+  for (const Layer* l : {&out.hatch, &out.cross, &out.silhouette}) strokes[l->name] = l->strokes.size();
+  out.stats["strokes"] = strokes;
+  return out;
+}
+
+}  // namespace hatch

@@ -1,0 +1,94 @@
+// Style `paper`: the paper's Figure 6 rules, one short segment per visible particle
+// and qualifying field (section 4, "Surface art style rules").
+#include "hatch/illustrate/paper_strokes.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "hatch/geometry/triangle_index.h"
+#include "hatch/illustrate/tone.h"
+
+namespace hatch {
+namespace {
+
+struct Segment {
+  std::vector<Vec2> points;
+  int layer = 0;  // 0 hatch, 1 cross, 2 silhouette
+};
+
+struct ParticleStrokes {
+  int level = -1;  // ToneLevel, -1: hidden
+  bool undefined = false;
+  long cut = 0;    // samples removed by visibility
+  std::vector<Segment> segments;
+};
+
+// The drawn pieces of the segment through particle position p along tangent t.
+void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t, double viewCos, int layer,
+                   ParticleStrokes& out) {
+  const Vec3 c = ctx.camera.toDrawing(p);
+  const double eps = 1e-4 * std::max(ctx.particles.spacing, ctx.visibility.baseTolerance());
+  const double j = (ctx.camera.toDrawing(p + eps * t) - c).head<2>().norm() / eps;  // drawing per model unit
+  if (!(j > 0.0)) return;
+  const double half = 0.5 * ctx.mm(ctx.params.segmentLength);
+  const int n = std::max(2, static_cast<int>(std::ceil(2.0 * half / std::min(ctx.mm(ctx.params.lineStep),
+                                                                            half / 4.0))) + 1);
+  std::vector<Vec2> pts(n);
+  std::vector<bool> keep(n);
+  for (int k = 0; k < n; ++k) {
+    const double s = -half + 2.0 * half * k / (n - 1);
+    const Vec3 q = p + (s / j) * t;  // on the tangent line; projects onto a straight drawing segment
+    pts[k] = ctx.camera.toDrawing(q).head<2>();
+    const double lift = ctx.surface.closest(q).distance;
+    keep[k] = lift <= ctx.visibility.toleranceAt(q, viewCos) && ctx.visibility.visible(q, viewCos);
+    if (!keep[k]) ++out.cut;
+  }
+  for (auto [b, e] : keptRuns(keep)) out.segments.push_back({std::vector<Vec2>(pts.begin() + b, pts.begin() + e), layer});
+}
+
+ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
+  ParticleStrokes r;
+  const Vec3& p = ctx.particles.position[i];
+  const FieldFrame f = ctx.field.fieldAtParticle(i);
+  const Tone tone = toneAt(p, f.normal, ctx.camera, ctx.params);
+  if (!ctx.visibility.visible(p, tone.view)) return r;
+  r.level = static_cast<int>(tone.level);
+  if (tone.level == ToneLevel::Highlight) return r;
+  if (f.coherence <= 0.0) {
+    r.undefined = true;
+    return r;
+  }
+  const bool thick = tone.level == ToneLevel::Silhouette;
+  segmentPieces(ctx, p, f.direction, tone.view, thick ? 2 : 0, r);
+  if (tone.level >= ToneLevel::Shadow) segmentPieces(ctx, p, f.cross, tone.view, thick ? 2 : 1, r);
+  return r;
+}
+
+}  // namespace
+
+void paperStrokes(const IllustrationContext& ctx, Illustration& out) {
+  const long n = static_cast<long>(ctx.particles.size());
+  std::vector<ParticleStrokes> per(static_cast<size_t>(n));
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < n; ++i) per[static_cast<size_t>(i)] = particleStrokes(ctx, static_cast<size_t>(i));
+  // Gather in particle order (deterministic).
+  long levels[kToneLevels] = {0, 0, 0, 0};
+  long hidden = 0, undefined = 0, cut = 0;
+  Layer* layers[3] = {&out.hatch, &out.cross, &out.silhouette};
+  for (const ParticleStrokes& r : per) {
+    if (r.level < 0) { ++hidden; continue; }
+    ++levels[r.level];
+    undefined += r.undefined ? 1 : 0;
+    cut += r.cut;
+    for (const Segment& s : r.segments) emitStroke(*layers[s.layer], s.points, s.layer == 2, false, ctx.params);
+  }
+  Json counts = Json::object();
+  for (int l = 0; l < kToneLevels; ++l) counts[toneLevelName(static_cast<ToneLevel>(l))] = levels[l];
+  counts["hidden"] = hidden;
+  counts["undefined_field"] = undefined;
+  out.stats["particles"] = counts;
+  out.stats["samples_cut"] = cut;
+}
+
+}  // namespace hatch
