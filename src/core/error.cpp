@@ -1,18 +1,20 @@
 #include "hatch/core/error.h"
 
+#include <sstream>
+
 namespace hatch {
 
 std::string formatMessage(const std::string& file, const std::string& cause, long line, std::int64_t offset) {
-  std::string where = file;
-  if (!where.empty()) {
-    if (line > 0) {
-      where += ":" + std::to_string(line);
-    } else if (offset >= 0) {
-      where += ": byte " + std::to_string(offset);
-    }
-    where += ": ";
+  if (file.empty()) return cause;
+  std::ostringstream out;
+  out << file;
+  if (line > 0) {
+    out << ':' << line;
+  } else if (offset >= 0) {
+    out << ": byte " << offset;
   }
-  return where + cause;
+  out << ": " << cause;
+  return out.str();
 }
 
 Error::Error(Kind kind, std::string file, std::string cause, long line, std::int64_t offset)
