@@ -1,24 +1,51 @@
 #pragma once
 // Mesh input: OBJ, PLY (ASCII/binary), STL (ASCII/binary), OFF through OpenMesh's
 // readers, imported into a plain soup so that no face is lost or detached.
+//
+// Faces keep the file's vertex indices (0-based; OBJ's 1-based and negative,
+// relative indices are resolved), so non-manifold edges and vertices, fins,
+// bow-ties, flipped faces and soups come through as they are. Positions are in
+// the file's model units, in double precision for OBJ, OFF and PLY (parsed by
+// the loader's own validation pass; OpenMesh's readers deliver floats) and as the
+// file's floats for STL, whose reader shares exactly equal positions.
+// Polygons are triangulated: a fan from the first vertex when convex in the plane
+// of their Newell normal, ear clipping otherwise; winding is kept.
+// Dropped: degenerate triangles (a repeated index, or zero area: |cross| <= 1e-12
+// of the longest edge squared) and, unless LoadOptions says otherwise, duplicates
+// (the same three indices as an earlier triangle, in any order or winding);
+// unreferenced vertices stay.
 
 #include <string>
+
+#include <Eigen/Geometry>  // cross(): users of loaded soups (and tests/support) need it
 
 #include "hatch/core/types.h"
 
 namespace hatch {
 
 struct LoadReport {
-  size_t verticesRead = 0;      // vertices in the file
+  size_t verticesRead = 0;      // vertices in the file (STL: after OpenMesh shares equal positions)
   size_t facesRead = 0;         // faces in the file (polygons count once)
   size_t polygonsTriangulated = 0;
   size_t degenerateDropped = 0; // zero-area or repeated-index triangles
   size_t duplicateDropped = 0;  // same three vertices as an earlier triangle (any order/winding)
 };
 
+struct LoadOptions {
+  // Drop faces on the same three vertices as an earlier face (any order or winding).
+  // false keeps them, e.g. to study a model's back-to-back twin faces as they are.
+  bool dropDuplicates = true;
+};
+
 // Throws Error(Input) naming the file and the cause: missing, unreadable, unknown
 // format, parse error (with line or byte offset where known), no faces, NaN/Inf
 // coordinates, face index out of range.
-TriangleSoup loadMesh(const std::string& path, LoadReport* report = nullptr);
+// Formats by extension, case-insensitive: .obj .ply .stl .off. A binary STL is one
+// of exactly 84 + 50 n bytes, whatever its header says.
+TriangleSoup loadMesh(const std::string& path, LoadReport* report = nullptr, const LoadOptions& options = {});
+
+// One line for the CLI, e.g. "dropped 3 degenerate, 1 duplicate faces";
+// "" when nothing was dropped.
+std::string describeDrops(const LoadReport& report);
 
 }  // namespace hatch

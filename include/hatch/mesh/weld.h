@@ -12,10 +12,16 @@ Bounds computeBounds(const TriangleSoup& soup);
 
 struct WeldedMesh {
   TriangleSoup mesh;            // same triangles, in the same order, on merged vertices
-  std::vector<int> vertexMap;   // input vertex -> welded vertex
+  std::vector<int> vertexMap;   // input vertex -> welded vertex (-1: referenced by no triangle)
 };
 
-// Merges vertices closer than `tolerance` (model units, absolute). Deterministic.
+// Merges vertices closer than `tolerance` (model units, absolute; distance <=
+// tolerance, 0 merges identical positions only). Deterministic: vertices are
+// taken in input order and each joins the earliest welded vertex within
+// `tolerance`, or starts a new one at its own position (so no chains: every
+// merged vertex is within `tolerance` of its welded vertex). Welded vertices are
+// numbered in order of first use; vertices no triangle references are left out.
+// Non-finite positions never merge.
 // Triangles keep their order and winding; triangles that collapse keep their slot.
 WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance);
 

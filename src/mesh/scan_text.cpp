@@ -1,0 +1,245 @@
+// Validation pass over the text formats OBJ and OFF (see scan.h), and the
+// helpers the scanners share.
+
+#include <cfloat>
+#include <charconv>
+#include <cmath>
+
+#include "hatch/core/error.h"
+#include "scan.h"
+
+namespace hatch::detail {
+
+void failInput(const std::string& path, const std::string& cause, long line, std::int64_t offset) {
+  throw Error(Error::Kind::Input, path, cause, line, offset);
+}
+
+bool LineReader::next(std::string_view& line) {
+  if (pos_ >= text_.size()) return false;
+  size_t end = text_.find('\n', pos_);
+  if (end == std::string_view::npos) end = text_.size();
+  line = text_.substr(pos_, end - pos_);
+  if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+  pos_ = end + 1;
+  ++line_;
+  return true;
+}
+
+std::vector<std::string_view> splitTokens(std::string_view line) {
+  std::vector<std::string_view> out;
+  auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
+  size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && isSpace(line[i])) ++i;
+    size_t start = i;
+    while (i < line.size() && !isSpace(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool parseDouble(std::string_view token, double& value) {
+  if (!token.empty() && token[0] == '+') token.remove_prefix(1);
+  if (token.empty()) return false;
+  auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (ec == std::errc::result_out_of_range) {  // beyond double range: report as non-finite
+    value = HUGE_VAL;
+    return ptr == token.data() + token.size();
+  }
+  return ec == std::errc() && ptr == token.data() + token.size();
+}
+
+bool parseInt(std::string_view token, long long& value) {
+  if (!token.empty() && token[0] == '+') token.remove_prefix(1);
+  if (token.empty()) return false;
+  auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  return ec == std::errc() && ptr == token.data() + token.size();
+}
+
+void checkCoordinate(const std::string& path, double value, std::string_view token, size_t vertex,
+                     long line, std::int64_t offset) {
+  if (std::isfinite(value) && std::abs(value) <= FLT_MAX) return;
+  std::string what = std::isnan(value) ? "a NaN" : std::isinf(value) ? "an infinite" : "an out-of-float-range";
+  failInput(path, "vertex " + std::to_string(vertex) + " has " + what + " coordinate (" + std::string(token) + ")",
+            line, offset);
+}
+
+void requireText(const std::string& path, std::string_view bytes, const char* format) {
+  for (size_t i = 0; i < bytes.size(); ++i) {
+    unsigned char c = static_cast<unsigned char>(bytes[i]);
+    if (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r')
+      failInput(path, std::string("not a text ") + format + " file (binary data)", 0, static_cast<std::int64_t>(i));
+  }
+}
+
+namespace {
+
+std::string quoted(std::string_view token) {
+  std::string t(token.substr(0, 40));
+  return "'" + t + (token.size() > 40 ? "...'" : "'");
+}
+
+std::string_view stripComment(std::string_view line) {
+  size_t hash = line.find('#');
+  return hash == std::string_view::npos ? line : line.substr(0, hash);
+}
+
+// Parses coordinates tokens[first .. first+3) of vertex `vertex` and checks any
+// extra tokens (w, colours) are numbers. Returns the position.
+Vec3 parseVertex(const std::string& path, const std::vector<std::string_view>& tokens, size_t first,
+                 size_t vertex, long line) {
+  if (tokens.size() < first + 3)
+    failInput(path, "vertex " + std::to_string(vertex) + ": expected 3 coordinates, found " +
+                        std::to_string(tokens.size() - first), line);
+  Vec3 p;
+  for (size_t k = first; k < tokens.size(); ++k) {
+    double value;
+    if (!parseDouble(tokens[k], value))
+      failInput(path, "vertex " + std::to_string(vertex) + ": " + quoted(tokens[k]) + " is not a number", line);
+    if (k < first + 3) {
+      checkCoordinate(path, value, tokens[k], vertex, line);
+      p[static_cast<int>(k - first)] = value;
+    }
+  }
+  return p;
+}
+
+void indexOutOfRange(const std::string& path, size_t face, long long index, size_t vertices, long line) {
+  failInput(path, "face " + std::to_string(face) + ": vertex index " + std::to_string(index) +
+                      " out of range (" + std::to_string(vertices) + " vertices)", line);
+}
+
+// One OBJ face corner "v", "v/t", "v//n" or "v/t/n": returns the vertex index as written.
+long long objCornerIndex(const std::string& path, std::string_view token, size_t face, long line) {
+  std::string_view parts[3];
+  size_t count = 0, start = 0;
+  for (size_t i = 0; i <= token.size(); ++i) {
+    if (i == token.size() || token[i] == '/') {
+      if (count == 3) count = 4;
+      else parts[count++] = token.substr(start, i - start);
+      start = i + 1;
+    }
+  }
+  long long index = 0, other = 0;
+  bool ok = count <= 3 && parseInt(parts[0], index);
+  for (size_t k = 1; ok && k < count; ++k) ok = parts[k].empty() || parseInt(parts[k], other);
+  if (!ok) failInput(path, "face " + std::to_string(face) + ": " + quoted(token) + " is not a vertex reference", line);
+  if (index == 0) failInput(path, "face " + std::to_string(face) + ": vertex index 0 (OBJ indices start at 1)", line);
+  return index;
+}
+
+}  // namespace
+
+Scan scanObj(const std::string& path, std::string_view bytes) {
+  requireText(path, bytes, "OBJ");
+  Scan scan;
+  struct Pending { long long index; size_t face; long line; };
+  std::vector<Pending> forward;  // positive indices beyond the vertices read so far
+  LineReader reader(bytes);
+  std::string_view line;
+  while (reader.next(line)) {
+    std::vector<std::string_view> tokens = splitTokens(stripComment(line));
+    if (tokens.empty()) continue;
+    const long ln = reader.lineNumber();
+    if (tokens[0] == "v") {
+      scan.positions.push_back(parseVertex(path, tokens, 1, scan.vertices, ln));
+      ++scan.vertices;
+    } else if (tokens[0] == "f") {
+      if (tokens.size() < 2) failInput(path, "face " + std::to_string(scan.faces) + " has no vertex indices", ln);
+      for (size_t k = 1; k < tokens.size(); ++k) {
+        long long index = objCornerIndex(path, tokens[k], scan.faces, ln);
+        const long long n = static_cast<long long>(scan.vertices);
+        if (index < 0 && -index > n) indexOutOfRange(path, scan.faces, index, scan.vertices, ln);
+        if (index > n) forward.push_back({index, scan.faces, ln});
+      }
+      ++scan.faces;
+    }
+  }
+  for (const Pending& p : forward)
+    if (p.index > static_cast<long long>(scan.vertices)) indexOutOfRange(path, p.face, p.index, scan.vertices, p.line);
+  return scan;
+}
+
+// ---- OFF ----
+// OpenMesh 9's OFF reader misreads valid files (measured): a comment after the
+// header or between records, counts on the "OFF" line, and colours after a face
+// give garbage indices. So the scanner also writes a normalized copy (header,
+// counts, x y z per vertex, "k i0 .. ik-1" per face, no comments or colours) and
+// OpenMesh reads that.
+
+namespace {
+
+// Next non-empty line without comments; false at the end.
+bool nextOffLine(LineReader& reader, std::vector<std::string_view>& tokens) {
+  std::string_view line;
+  while (reader.next(line)) {
+    tokens = splitTokens(stripComment(line));
+    if (!tokens.empty()) return true;
+  }
+  return false;
+}
+
+// Accepts [ST][C][N]OFF; rejects the 4D / nD and binary variants.
+void checkOffKeyword(const std::string& path, const std::vector<std::string_view>& header) {
+  std::string_view k = header[0];
+  if (k.size() < 3 || k.substr(k.size() - 3) != "OFF") failInput(path, "not an OFF file (no 'OFF' header)", 1);
+  std::string_view prefix = k.substr(0, k.size() - 3);
+  if (prefix.starts_with("ST")) prefix.remove_prefix(2);
+  if (prefix.starts_with("C")) prefix.remove_prefix(1);
+  if (prefix.starts_with("N")) prefix.remove_prefix(1);
+  if (!prefix.empty()) failInput(path, "unsupported OFF variant " + quoted(k) + " (only [ST][C][N]OFF)", 1);
+  if (header.size() > 1 && header[1] == "BINARY") failInput(path, "binary OFF is not supported", 1);
+}
+
+}  // namespace
+
+Scan scanOff(const std::string& path, std::string_view bytes) {
+  requireText(path, bytes, "OFF");
+  Scan scan;
+  LineReader reader(bytes);
+  std::vector<std::string_view> tokens;
+  if (!nextOffLine(reader, tokens)) failInput(path, "empty file");
+  checkOffKeyword(path, tokens);
+  // Counts: on the OFF line or the next line.
+  if (tokens.size() == 1 && !nextOffLine(reader, tokens)) failInput(path, "missing vertex/face counts", reader.lineNumber() + 1);
+  size_t first = tokens[0].ends_with("OFF") ? 1 : 0;
+  long long nv = -1, nf = -1, ne = 0;
+  if (tokens.size() < first + 2 || !parseInt(tokens[first], nv) || !parseInt(tokens[first + 1], nf) ||
+      (tokens.size() > first + 2 && !parseInt(tokens[first + 2], ne)) || nv < 0 || nf < 0)
+    failInput(path, "expected the counts 'vertices faces edges'", reader.lineNumber());
+  std::string& out = scan.normalized;
+  out = "OFF\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
+  // Vertices.
+  for (long long v = 0; v < nv; ++v) {
+    if (!nextOffLine(reader, tokens))
+      failInput(path, "the header declares " + std::to_string(nv) + " vertices, the file ends after " +
+                          std::to_string(v), reader.lineNumber() + 1);
+    scan.positions.push_back(parseVertex(path, tokens, 0, static_cast<size_t>(v), reader.lineNumber()));
+    out.append(tokens[0]).append(" ").append(tokens[1]).append(" ").append(tokens[2]).append("\n");
+  }
+  scan.vertices = static_cast<size_t>(nv);
+  // Faces: "k i0 .. ik-1 [colour]".
+  for (long long f = 0; f < nf; ++f) {
+    const std::string fs = std::to_string(f);
+    if (!nextOffLine(reader, tokens))
+      failInput(path, "the header declares " + std::to_string(nf) + " faces, the file ends after " + std::to_string(f),
+                reader.lineNumber() + 1);
+    long long k = 0;
+    if (!parseInt(tokens[0], k) || k < 1) failInput(path, "face " + fs + ": " + quoted(tokens[0]) + " is not a vertex count", reader.lineNumber());
+    if (static_cast<long long>(tokens.size()) - 1 < k)
+      failInput(path, "face " + fs + " declares " + std::to_string(k) + " vertices but lists " +
+                          std::to_string(tokens.size() - 1), reader.lineNumber());
+    out.append(tokens[0]);
+    for (long long c = 1; c <= k; ++c) {
+      long long index;
+      if (!parseInt(tokens[c], index)) failInput(path, "face " + fs + ": " + quoted(tokens[c]) + " is not a vertex index", reader.lineNumber());
+      if (index < 0 || index >= nv) indexOutOfRange(path, static_cast<size_t>(f), index, scan.vertices, reader.lineNumber());
+      out.append(" ").append(tokens[c]);
+    }
+    out.append("\n");
+  }
+  scan.faces = static_cast<size_t>(nf);
+  return scan;
+}
+
+}  // namespace hatch::detail

@@ -1,0 +1,99 @@
+// Bounds and vertex welding (contract in include/hatch/mesh/weld.h).
+
+#include "hatch/mesh/weld.h"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace hatch {
+
+Bounds computeBounds(const TriangleSoup& soup) {
+  Bounds b;
+  bool any = false;
+  auto add = [&](const Vec3& p) {
+    if (!any) { b.lo = b.hi = p; any = true; }
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  };
+  if (soup.triangles.empty()) {
+    for (const Vec3& p : soup.positions) add(p);
+  } else {
+    for (const Tri& t : soup.triangles)
+      for (int v : t) add(soup.positions[v]);
+  }
+  return b;
+}
+
+namespace {
+
+struct Cell {
+  std::int64_t x, y, z;
+  bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
+};
+
+struct CellHash {
+  size_t operator()(const Cell& c) const {
+    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^ static_cast<size_t>(c.z * 83492791);
+  }
+};
+
+// Grid cell of `p` for cell size `h`, clamped so that huge coordinates stay representable.
+Cell cellOf(const Vec3& p, double h) {
+  auto q = [h](double x) {
+    const double c = std::floor(x / h);
+    return static_cast<std::int64_t>(std::clamp(c, -4.0e18, 4.0e18));
+  };
+  return {q(p.x()), q(p.y()), q(p.z())};
+}
+
+std::vector<bool> referencedVertices(const TriangleSoup& soup) {
+  std::vector<bool> used(soup.positions.size(), false);
+  for (const Tri& t : soup.triangles)
+    for (int v : t) used[v] = true;
+  return used;
+}
+
+}  // namespace
+
+// Greedy, in input order: each referenced vertex joins the earliest welded vertex
+// within `tolerance` (searched in the 27 grid cells around it, cell size =
+// tolerance), or starts a new one. Welded vertices therefore appear in the order of
+// their first input vertex and sit at its position; every merged vertex is within
+// `tolerance` of its welded vertex (no chaining). The result does not depend on
+// hash order, so it is deterministic.
+WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance) {
+  WeldedMesh out;
+  out.vertexMap.assign(soup.positions.size(), -1);
+  const std::vector<bool> used = referencedVertices(soup);
+  const double h = tolerance > 0 ? tolerance : 1.0;  // tolerance 0: exact matches, any grid works
+  const double tol2 = tolerance * tolerance;
+  auto close = [&](const Vec3& a, const Vec3& b) { return tolerance > 0 ? (a - b).squaredNorm() <= tol2 : a == b; };
+  std::unordered_map<Cell, std::vector<int>, CellHash> grid;
+  for (size_t i = 0; i < soup.positions.size(); ++i) {
+    if (!used[i]) continue;
+    const Vec3& p = soup.positions[i];
+    int match = -1;
+    if (p.allFinite()) {
+      const Cell c = cellOf(p, h);
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy)
+          for (std::int64_t dz = -1; dz <= 1; ++dz) {
+            auto it = grid.find({c.x + dx, c.y + dy, c.z + dz});
+            if (it == grid.end()) continue;
+            for (int w : it->second)
+              if ((match < 0 || w < match) && close(out.mesh.positions[w], p)) match = w;
+          }
+    }
+    if (match < 0) {
+      match = static_cast<int>(out.mesh.positions.size());
+      out.mesh.positions.push_back(p);
+      if (p.allFinite()) grid[cellOf(p, h)].push_back(match);
+    }
+    out.vertexMap[i] = match;
+  }
+  out.mesh.triangles.reserve(soup.triangles.size());
+  for (const Tri& t : soup.triangles) out.mesh.triangles.push_back({out.vertexMap[t[0]], out.vertexMap[t[1]], out.vertexMap[t[2]]});
+  return out;
+}
+
+}  // namespace hatch
