@@ -4,6 +4,8 @@
 // Poisson-disk spacing so the particle density does not follow the input's
 // triangle density.
 
+#include <vector>
+
 #include "hatch/core/types.h"
 #include "hatch/sph/particles.h"
 
@@ -16,6 +18,15 @@ enum class SeedingMode {
   Uniform,  // Loop-refine, then thin to an even Poisson-disk spacing (default)
 };
 
+// Refinement caps: no Loop level is chosen (or accepted when forced) whose refined
+// vertex count would exceed kMaxRefinedVertices (about 1 GB of working memory at the
+// cap). In Uniform mode the level also stops growing once it has more than
+// kUniformMaxOversample x particles candidates (beyond the level that first reaches
+// kUniformMinOversample x particles).
+inline constexpr long kMaxRefinedVertices = 8'000'000;
+inline constexpr double kUniformMinOversample = 3.0;
+inline constexpr double kUniformMaxOversample = 32.0;
+
 struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
   int particles = 15000;  // target particle count (the paper's typical count)
@@ -24,9 +35,46 @@ struct SeedParams {
   unsigned seed = 1;      // for any randomised step; output is a pure function of it
 };
 
+// A Loop-refined mesh: positions in model coordinates (NOT projected onto the
+// input; Loop smoothing moves them inwards on convex parts), triangles indexing them.
+struct RefinedMesh {
+  std::vector<Vec3> positions;
+  std::vector<Tri> triangles;
+};
+
+// The coarse topology fed to OpenSubdiv: the soup welded with weldVertices at
+// weldTolerance x bounding-box diagonal, triangles with a repeated (welded) corner or
+// zero area removed, unreferenced vertices dropped. Empty if no face survives.
+RefinedMesh loopControlMesh(const TriangleSoup& soup, double weldTolerance);
+
+// `levels` uniform Loop subdivision steps (OpenSubdiv Far, SCHEME_LOOP, boundary
+// VTX_BOUNDARY_EDGE_AND_CORNER, non-manifold edges kept sharp) of
+// loopControlMesh(soup, weldTolerance). Level 0 returns the control mesh. Each level
+// gives V' = V + E and F' = 4F. Throws Error(Usage) if levels < 0 or the refined
+// vertex count would exceed kMaxRefinedVertices, Error(Runtime) if no face survives or
+// OpenSubdiv rejects the topology.
+RefinedMesh loopRefine(const TriangleSoup& soup, int levels, double weldTolerance);
+
+// Vertex count after `levels` Loop steps of a control mesh (exact: V, E, F recurrence).
+long loopVertexCount(const RefinedMesh& control, int levels);
+
+// The Loop level seedParticles uses for these parameters (params.levels if >= 0).
+int chooseLoopLevel(const RefinedMesh& control, double totalArea, const SeedParams& params);
+
+// Target Poisson-disk spacing of Uniform mode (Yuksel 2015, eq. for 2D r_max):
+// d = 2 r_max = 2 sqrt(A / (2 sqrt(3) N)), the neighbour distance of N points in a
+// hexagonal packing of area A. Model units.
+double poissonSpacing(double totalArea, int particles);
+
 // Returns particles with position (projected onto the input surface), triangle,
 // normal, mass (rho0 = 1 x area; the solver rescales), spacing and velocity zero.
-// Throws Error(Runtime) if the soup has no faces.
+// Uniform: exactly min(particles, candidates) particles kept by weighted sample
+// elimination (Yuksel 2015) from the projected Loop vertices; mass from the area of
+// the candidates nearest to each particle (a discrete Voronoi area). Loop: every
+// refined vertex; mass from a third of the incident refined-triangle areas.
+// `surface` must be built from `soup`. Deterministic for a given params.seed, for any
+// OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with
+// area), Error(Usage) if particles < 1 with levels < 0.
 ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params);
 
 }  // namespace hatch

@@ -1,0 +1,129 @@
+#pragma once
+// Private to hatch_seed: a uniform hash grid over 3D points (model units) for
+// fixed-radius neighbour scans, with points ordered along a Morton (Z-) curve of
+// their cells so that neighbouring queries touch neighbouring memory.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+#include "hatch/core/types.h"
+
+namespace hatch::detail {
+
+// Interleaves the low 21 bits of x with two zero bits between each.
+inline std::uint64_t spreadBits(std::uint64_t x) {
+  x &= 0x1fffffULL;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+inline std::uint64_t mortonKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
+  return spreadBits(static_cast<std::uint64_t>(ix)) | spreadBits(static_cast<std::uint64_t>(iy)) << 1 |
+         spreadBits(static_cast<std::uint64_t>(iz)) << 2;
+}
+
+inline std::uint64_t splitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+class PointGrid {
+ public:
+  // `points` must outlive the grid. `cell` > 0 (model units); it is enlarged if the
+  // points' extent would need more than 2^20 cells along an axis.
+  PointGrid(const std::vector<Vec3>& points, double cell) : points_(points) {
+    Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
+    if (!points.empty()) lo = hi = points[0];
+    for (const Vec3& p : points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    cell_ = std::max(cell, (hi - lo).maxCoeff() / double(1 << 20));
+    if (!(cell_ > 0.0)) cell_ = 1.0;
+    origin_ = lo - Vec3::Constant(cell_);  // one spare cell below, so neighbour coords stay >= 0
+    build();
+  }
+
+  // Point indices in cell (Morton) order: a good order to process queries in.
+  const std::vector<int>& order() const { return order_; }
+  double cell() const { return cell_; }
+
+  // Calls f(j) for every point j in the (2k+1)^3 cells around q's cell (k >= 1 covers
+  // every point within k x cell of q). Visits cells, and points within a cell, in a
+  // fixed order.
+  template <class F>
+  void forEachNear(const Vec3& q, int k, F&& f) const {
+    const std::int64_t cx = coord(q.x(), 0), cy = coord(q.y(), 1), cz = coord(q.z(), 2);
+    for (std::int64_t dz = -k; dz <= k; ++dz)
+      for (std::int64_t dy = -k; dy <= k; ++dy)
+        for (std::int64_t dx = -k; dx <= k; ++dx) {
+          const std::int64_t x = cx + dx, y = cy + dy, z = cz + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= kMaxCoord || y >= kMaxCoord || z >= kMaxCoord) continue;
+          const int c = findCell(mortonKey(x, y, z));
+          if (c < 0) continue;
+          for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) f(order_[i]);
+        }
+  }
+
+ private:
+  static constexpr std::int64_t kMaxCoord = 1 << 21;
+
+  std::int64_t coord(double v, int axis) const {
+    const double c = std::floor((v - origin_[axis]) / cell_);
+    return c < 0.0 ? -2 : (c >= double(kMaxCoord) ? kMaxCoord + 1 : static_cast<std::int64_t>(c));
+  }
+  std::uint64_t keyOf(const Vec3& p) const { return mortonKey(coord(p.x(), 0), coord(p.y(), 1), coord(p.z(), 2)); }
+
+  void build() {
+    const size_t n = points_.size();
+    std::vector<std::uint64_t> keys(n);
+    for (size_t i = 0; i < n; ++i) keys[i] = keyOf(points_[i]);
+    order_.resize(n);
+    std::iota(order_.begin(), order_.end(), 0);
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) { return keys[a] < keys[b] || (keys[a] == keys[b] && a < b); });
+    // Cells: runs of equal keys; an open-addressing table from key to cell.
+    for (size_t i = 0; i < n; ++i)
+      if (i == 0 || keys[order_[i]] != keys[order_[i - 1]]) {
+        cellKeys_.push_back(keys[order_[i]]);
+        cellStart_.push_back(static_cast<int>(i));
+      }
+    cellStart_.push_back(static_cast<int>(n));
+    size_t cap = 16;
+    while (cap < 2 * cellKeys_.size()) cap *= 2;
+    mask_ = cap - 1;
+    table_.assign(cap, -1);
+    for (size_t c = 0; c < cellKeys_.size(); ++c) {
+      size_t h = splitMix64(cellKeys_[c]) & mask_;
+      while (table_[h] >= 0) h = (h + 1) & mask_;
+      table_[h] = static_cast<int>(c);
+    }
+  }
+
+  int findCell(std::uint64_t key) const {
+    for (size_t h = splitMix64(key) & mask_;; h = (h + 1) & mask_) {
+      const int c = table_[h];
+      if (c < 0) return -1;
+      if (cellKeys_[c] == key) return c;
+    }
+  }
+
+  const std::vector<Vec3>& points_;
+  double cell_ = 1.0;
+  Vec3 origin_ = Vec3::Zero();
+  std::vector<int> order_;
+  std::vector<std::uint64_t> cellKeys_;
+  std::vector<int> cellStart_;
+  std::vector<int> table_;
+  size_t mask_ = 0;
+};
+
+}  // namespace hatch::detail

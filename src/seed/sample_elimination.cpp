@@ -1,0 +1,147 @@
+// Weighted sample elimination, Yuksel, "Sample Elimination for Generating Poisson
+// Disk Sample Sets", Computer Graphics Forum 34(2), 2015: section 3 (weights,
+// eq. 1, alpha = 8, neighbourhood 2 r_max).
+//
+// Yuksel's weight limiting (section 3.2: d^ = max(d, 2 r_min)) is left out on
+// purpose: it assumes candidates of uniform density, and ours (Loop vertices) follow
+// the input's triangle density. With it, close pairs in dense regions weigh no more
+// than ordinary neighbours and survive: on unevenSphere() the min/mean
+// nearest-neighbour ratio fell to 0.17 and the density ratio of the halves rose to
+// 1.5 (0.75 and 1.17 without).
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "point_grid.h"
+#include "seed_internal.h"
+
+namespace hatch::detail {
+
+namespace {
+
+
+// Indexed binary max-heap on (weight, tie) over point ids; supports decrease-key.
+class EliminationHeap {
+ public:
+  EliminationHeap(const std::vector<double>& weight, const std::vector<std::uint64_t>& tie)
+      : w_(weight), tie_(tie), heap_(weight.size()), pos_(weight.size()) {
+    for (size_t i = 0; i < heap_.size(); ++i) heap_[i] = static_cast<int>(i), pos_[i] = static_cast<int>(i);
+    for (long i = static_cast<long>(heap_.size()) / 2 - 1; i >= 0; --i) siftDown(i);
+  }
+  int top() const { return heap_[0]; }
+  void pop() {
+    const int topId = heap_[0], last = heap_.back();
+    heap_.pop_back();
+    pos_[topId] = -1;
+    if (heap_.empty()) return;
+    heap_[0] = last;
+    pos_[last] = 0;
+    siftDown(0);
+  }
+  // Call after weight[id] decreased.
+  void decreased(int id) { siftDown(pos_[id]); }
+
+ private:
+  bool above(int a, int b) const { return w_[a] > w_[b] || (w_[a] == w_[b] && tie_[a] > tie_[b]); }
+  void siftDown(long i) {
+    const long n = static_cast<long>(heap_.size());
+    const int id = heap_[i];
+    while (true) {
+      long c = 2 * i + 1;
+      if (c >= n) break;
+      if (c + 1 < n && above(heap_[c + 1], heap_[c])) ++c;
+      if (!above(heap_[c], id)) break;
+      heap_[i] = heap_[c];
+      pos_[heap_[i]] = static_cast<int>(i);
+      i = c;
+    }
+    heap_[i] = id;
+    pos_[id] = static_cast<int>(i);
+  }
+  const std::vector<double>& w_;
+  const std::vector<std::uint64_t>& tie_;
+  std::vector<int> heap_, pos_;
+};
+
+}  // namespace
+
+std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, double radius, unsigned seed) {
+  const int m = static_cast<int>(points.size());
+  std::vector<int> kept;
+  if (target >= m) {
+    kept.resize(m);
+    for (int i = 0; i < m; ++i) kept[i] = i;
+    return kept;
+  }
+  const PointGrid grid(points, radius);
+  const double r2 = radius * radius;
+  auto weight = [&](double d2) {  // eq. 1, (1 - d / radius)^alpha with alpha = 8
+    const double x = 1.0 - std::sqrt(d2) / radius, x2 = x * x, x4 = x2 * x2;
+    return x4 * x4;
+  };
+  // Initial weights: every neighbour within radius (each point writes its own slot).
+  std::vector<double> w(m, 0.0);
+  const std::vector<int>& order = grid.order();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < m; ++k) {
+    const int i = order[k];
+    double sum = 0.0;
+    grid.forEachNear(points[i], 1, [&](int j) {
+      const double d2 = (points[j] - points[i]).squaredNorm();
+      if (j != i && d2 < r2) sum += weight(d2);
+    });
+    w[i] = sum;
+  }
+  std::vector<std::uint64_t> tie(m);
+  for (int i = 0; i < m; ++i) tie[i] = splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(i));
+  // Eliminate the heaviest point until `target` remain; its neighbours get lighter.
+  EliminationHeap heap(w, tie);
+  std::vector<char> alive(m, 1);
+  for (int left = m; left > target; --left) {
+    const int i = heap.top();
+    heap.pop();
+    alive[i] = 0;
+    grid.forEachNear(points[i], 1, [&](int j) {
+      if (!alive[j]) return;
+      const double d2 = (points[j] - points[i]).squaredNorm();
+      if (d2 < r2) {
+        w[j] -= weight(d2);
+        heap.decreased(j);
+      }
+    });
+  }
+  for (int i = 0; i < m; ++i)
+    if (alive[i]) kept.push_back(i);
+  return kept;
+}
+
+std::vector<int> nearestKept(const std::vector<Vec3>& points, const std::vector<int>& kept, double radius) {
+  std::vector<int> owner(points.size(), -1);
+  if (kept.empty()) return owner;
+  std::vector<Vec3> keptPts(kept.size());
+  for (size_t k = 0; k < kept.size(); ++k) keptPts[k] = points[kept[k]];
+  const PointGrid grid(keptPts, radius);
+  const double cell = grid.cell();
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (long i = 0; i < static_cast<long>(points.size()); ++i) {
+    const Vec3& q = points[i];
+    double best = std::numeric_limits<double>::infinity();
+    int bestK = -1;
+    // The cube of k cells around q holds every kept point within k x cell: stop once
+    // the best found is that close (k = 1 almost always).
+    for (int k = 1;; ++k) {
+      best = std::numeric_limits<double>::infinity();
+      bestK = -1;
+      grid.forEachNear(q, k, [&](int j) {
+        const double d2 = (keptPts[j] - q).squaredNorm();
+        if (d2 < best || (d2 == best && j < bestK)) best = d2, bestK = j;
+      });
+      if (bestK >= 0 && best <= double(k) * cell * double(k) * cell) break;
+    }
+    owner[i] = bestK;
+  }
+  return owner;
+}
+
+}  // namespace hatch::detail

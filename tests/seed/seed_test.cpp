@@ -1,0 +1,275 @@
+// Seeding: Loop refinement counts, particles on the surface over the whole mesh
+// suite, even density on an uneven triangulation, Poisson-disk spacing, determinism.
+
+#include "hatch/seed/seed.h"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+#include <Eigen/Geometry>
+
+#include "hatch/core/error.h"
+#include "hatch/geometry/triangle_index.h"
+#include "hatch/mesh/load.h"
+#include "hatch/mesh/weld.h"
+#include "support/mesh_suite.h"
+
+namespace hatch {
+namespace {
+
+long edgeCount(const RefinedMesh& m) {
+  std::set<std::pair<int, int>> edges;
+  for (const Tri& f : m.triangles)
+    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(f[k], f[(k + 1) % 3]));
+  return static_cast<long>(edges.size());
+}
+
+double area(const TriangleSoup& s) {
+  double a = 0.0;
+  for (const Tri& f : s.triangles)
+    a += 0.5 * (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]).norm();
+  return a;
+}
+
+// Nearest-neighbour distance of every particle (grid-free O(n^2), fine for a few thousand).
+std::vector<double> nearestNeighbour(const std::vector<Vec3>& p) {
+  std::vector<double> nn(p.size(), std::numeric_limits<double>::infinity());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (long i = 0; i < static_cast<long>(p.size()); ++i)
+    for (size_t j = 0; j < p.size(); ++j)
+      if (static_cast<size_t>(i) != j) nn[i] = std::min(nn[i], (p[i] - p[j]).squaredNorm());
+  for (double& d : nn) d = std::sqrt(d);
+  return nn;
+}
+
+struct Model {
+  std::string name;
+  TriangleSoup soup;
+};
+
+// The mesh suite plus the shared non-manifold dragon and the wuson soup.
+std::vector<Model> seedModels() {
+  std::vector<Model> models;
+  for (auto& m : test::meshSuite()) models.push_back({m.name, std::move(m.soup)});
+  for (const char* f : {"dragon_nonmanifold.ply", "wuson_soup.ply"}) {
+    const std::string p = test::sharedDataPath(f);
+    if (!p.empty()) models.push_back({std::string("shared/") + f, loadMesh(p)});
+  }
+  return models;
+}
+
+TEST(LoopRefine, OneLevelGivesFourFacesAndVPlusEVertices) {
+  const std::vector<Model> cases = {{"icosphere", test::icosphere(2)},
+                                    {"torus", test::torus()},
+                                    {"soup_sphere", test::toSoup(test::icosphere(1))},
+                                    {"non_manifold", test::nonManifold()},
+                                    {"flat_patch", test::flatPatch(6)}};
+  for (const auto& c : cases) {
+    const RefinedMesh control = loopControlMesh(c.soup, 1e-6);
+    const RefinedMesh one = loopRefine(c.soup, 1, 1e-6);
+    const long v = static_cast<long>(control.positions.size()), e = edgeCount(control);
+    EXPECT_EQ(one.triangles.size(), 4 * control.triangles.size()) << c.name;
+    EXPECT_EQ(static_cast<long>(one.positions.size()), v + e) << c.name;
+    EXPECT_EQ(loopVertexCount(control, 1), v + e) << c.name;
+    const RefinedMesh two = loopRefine(c.soup, 2, 1e-6);
+    EXPECT_EQ(static_cast<long>(two.positions.size()), loopVertexCount(control, 2)) << c.name;
+    EXPECT_EQ(two.triangles.size(), 16 * control.triangles.size()) << c.name;
+    for (const Tri& f : two.triangles)
+      for (int k : f) ASSERT_TRUE(k >= 0 && static_cast<size_t>(k) < two.positions.size()) << c.name;
+  }
+}
+
+TEST(LoopRefine, WeldsSoupsForTopologyAndDropsDegenerateFaces) {
+  const TriangleSoup ico = test::icosphere(1);
+  const RefinedMesh welded = loopControlMesh(test::toSoup(ico), 1e-6);
+  EXPECT_EQ(welded.positions.size(), ico.positions.size());
+  EXPECT_EQ(welded.triangles.size(), ico.triangles.size());
+  TriangleSoup withDegenerate = ico;
+  withDegenerate.triangles.push_back({0, 0, 1});
+  withDegenerate.positions.push_back(ico.positions[0] + Vec3(1e-12, 0, 0));  // welds onto vertex 0
+  withDegenerate.triangles.push_back({0, static_cast<int>(ico.positions.size()), 2});
+  EXPECT_EQ(loopControlMesh(withDegenerate, 1e-6).triangles.size(), ico.triangles.size());
+  EXPECT_THROW(loopRefine(ico, -1, 1e-6), Error);
+  EXPECT_THROW(loopRefine(ico, 12, 1e-6), Error);  // beyond kMaxRefinedVertices
+}
+
+// Loop smoothing pulls a convex polyhedron's vertices inwards, staying close to it.
+TEST(LoopRefine, StaysNearTheSphere) {
+  const RefinedMesh r = loopRefine(test::icosphere(2), 2, 1e-6);
+  double lo = 2, hi = 0;
+  for (const Vec3& p : r.positions) lo = std::min(lo, p.norm()), hi = std::max(hi, p.norm());
+  EXPECT_LE(hi, 1.0 + 1e-12);
+  EXPECT_GT(lo, 0.97);
+  std::printf("[ loop ] icosphere(2) level 2: radius %.4f .. %.4f\n", lo, hi);
+}
+
+void expectValidParticles(const ParticleSet& ps, const TriangleSoup& soup, const TriangleIndex& index,
+                          const std::string& name) {
+  const double diag = computeBounds(soup).diagonal(), a = area(soup);
+  ASSERT_GT(ps.size(), 0u) << name;
+  ASSERT_EQ(ps.triangle.size(), ps.size());
+  ASSERT_EQ(ps.normal.size(), ps.size());
+  ASSERT_EQ(ps.mass.size(), ps.size());
+  ASSERT_EQ(ps.velocity.size(), ps.size());
+  ASSERT_EQ(ps.density.size(), ps.size());
+  ASSERT_EQ(ps.pressure.size(), ps.size());
+  double worst = 0.0, massSum = 0.0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    const int t = ps.triangle[i];
+    ASSERT_TRUE(t >= 0 && static_cast<size_t>(t) < soup.triangles.size()) << name;
+    const Tri& f = soup.triangles[t];
+    const Vec3 q = closestPointOnTriangle(ps.position[i], soup.positions[f[0]], soup.positions[f[1]], soup.positions[f[2]]);
+    worst = std::max(worst, (q - ps.position[i]).norm());          // on its own triangle
+    worst = std::max(worst, index.closest(ps.position[i]).distance);  // on the surface
+    EXPECT_EQ(ps.normal[i], index.normal(t));
+    EXPECT_GT(ps.mass[i], 0.0) << name;
+    EXPECT_EQ(ps.velocity[i], Vec3::Zero());
+    EXPECT_EQ(ps.density[i], 1.0);
+    EXPECT_EQ(ps.pressure[i], 0.0);
+    massSum += ps.mass[i];
+  }
+  EXPECT_LE(worst, 1e-9 * diag) << name;
+  // Masses are areas (rho0 = 1): they add up to the surface area (the refined,
+  // projected surface misses a little on sharp features and holes).
+  EXPECT_NEAR(massSum / a, 1.0, 0.05) << name;
+  EXPECT_NEAR(ps.spacing, std::sqrt(a / ps.size()), 1e-12 * ps.spacing) << name;
+}
+
+TEST(SeedParticles, EverySuiteMeshBothModes) {
+  for (const Model& m : seedModels()) {
+    const TriangleIndex index(m.soup);
+    SeedParams p;
+    p.particles = 3000;
+    const ParticleSet uniform = seedParticles(m.soup, index, p);
+    expectValidParticles(uniform, m.soup, index, m.name + " uniform");
+    EXPECT_NEAR(double(uniform.size()), 3000.0, 300.0) << m.name;
+    p.mode = SeedingMode::Loop;
+    const ParticleSet loop = seedParticles(m.soup, index, p);
+    expectValidParticles(loop, m.soup, index, m.name + " loop");
+    EXPECT_GE(loop.size(), 3000u) << m.name;
+    std::printf("[ seed ] %-28s uniform %zu, loop %zu particles\n", m.name.c_str(), uniform.size(), loop.size());
+  }
+}
+
+// Particles per unit area on the x > 0 and x < 0 halves of a sphere whose x > 0 half
+// has 16x the triangles.
+double halfDensityRatio(const ParticleSet& ps) {
+  long pos = 0, neg = 0;
+  for (const Vec3& p : ps.position) (p.x() > 0 ? pos : neg)++;
+  return double(std::max(pos, neg)) / double(std::max(1L, std::min(pos, neg)));
+}
+
+TEST(SeedParticles, UniformDensityIgnoresTheTriangulation) {
+  const TriangleSoup s = test::unevenSphere();
+  const TriangleIndex index(s);
+  SeedParams p;
+  p.particles = 4000;
+  const double uniform = halfDensityRatio(seedParticles(s, index, p));
+  p.mode = SeedingMode::Loop;
+  const double loop = halfDensityRatio(seedParticles(s, index, p));
+  std::printf("[ seed ] uneven sphere, density ratio of the halves: uniform %.3f, loop %.3f\n", uniform, loop);
+  EXPECT_LT(uniform, 1.25);
+  EXPECT_GT(loop, 3.0);
+}
+
+TEST(SeedParticles, PoissonDiskSpacing) {
+  for (const Model& m : {Model{"uneven_sphere", test::unevenSphere()}, Model{"torus", test::torus()},
+                         Model{"soup_sphere", test::toSoup(test::icosphere(3))}}) {
+    const TriangleIndex index(m.soup);
+    SeedParams p;
+    p.particles = 3000;
+    const ParticleSet ps = seedParticles(m.soup, index, p);
+    const std::vector<double> nn = nearestNeighbour(ps.position);
+    double mean = 0.0;
+    for (double d : nn) mean += d / nn.size();
+    const double lo = *std::min_element(nn.begin(), nn.end());
+    const double target = poissonSpacing(area(m.soup), p.particles);
+    std::printf("[ seed ] %-14s NN distance: min/mean %.3f, mean/target spacing %.3f\n", m.name.c_str(), lo / mean,
+                mean / target);
+    EXPECT_GT(lo / mean, 0.6) << m.name;
+    EXPECT_GT(mean / target, 0.7) << m.name;
+    EXPECT_LT(mean / target, 1.05) << m.name;
+  }
+}
+
+bool identical(const ParticleSet& a, const ParticleSet& b) {
+  return a.position == b.position && a.triangle == b.triangle && a.mass == b.mass && a.normal == b.normal;
+}
+
+TEST(SeedParticles, DeterministicAcrossRunsAndThreads) {
+  const TriangleSoup s = test::nonManifold();
+  const TriangleIndex index(s);
+  for (SeedingMode mode : {SeedingMode::Uniform, SeedingMode::Loop}) {
+    SeedParams p;
+    p.particles = 5000;
+    p.mode = mode;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    const ParticleSet one = seedParticles(s, index, p);
+    omp_set_num_threads(2);
+    const ParticleSet two = seedParticles(s, index, p);
+    const ParticleSet again = seedParticles(s, index, p);
+    omp_set_num_threads(saved);
+    EXPECT_TRUE(identical(one, two));
+    EXPECT_TRUE(identical(two, again));
+    if (mode == SeedingMode::Uniform) {
+      p.seed = 2;
+      EXPECT_FALSE(identical(one, seedParticles(s, index, p))) << "the seed should change the sample set";
+    }
+  }
+}
+
+TEST(SeedParticles, ForcedLevelAndErrors) {
+  const TriangleSoup s = test::icosphere(1);
+  const TriangleIndex index(s);
+  SeedParams p;
+  p.mode = SeedingMode::Loop;
+  p.levels = 2;
+  EXPECT_EQ(static_cast<long>(seedParticles(s, index, p).size()), loopVertexCount(loopControlMesh(s, 1e-6), 2));
+  p.levels = -1;
+  p.particles = 0;
+  EXPECT_THROW(seedParticles(s, index, p), Error);
+  const TriangleSoup empty;
+  EXPECT_THROW(seedParticles(empty, TriangleIndex(empty), SeedParams{}), Error);
+}
+
+TEST(SeedParticles, LevelChoice) {
+  const RefinedMesh control = loopControlMesh(test::icosphere(1), 1e-6);
+  SeedParams p;
+  p.mode = SeedingMode::Loop;
+  p.particles = 1000;
+  const int l = chooseLoopLevel(control, 4 * M_PI, p);
+  EXPECT_GE(loopVertexCount(control, l), 1000);
+  EXPECT_LT(loopVertexCount(control, l - 1), 1000);
+  p.mode = SeedingMode::Uniform;
+  const int u = chooseLoopLevel(control, 4 * M_PI, p);
+  EXPECT_GE(loopVertexCount(control, u), kUniformMinOversample * 1000);
+  EXPECT_LE(loopVertexCount(control, u), kUniformMaxOversample * 1000);
+}
+
+// Timings for the report: run with --gtest_also_run_disabled_tests.
+TEST(SeedTiming, DISABLED_RealModel) {
+  const std::string path = test::sharedDataPath("bunny.off");
+  ASSERT_FALSE(path.empty());
+  const TriangleSoup s = loadMesh(path);
+  const TriangleIndex index(s);
+  for (int n : {15000, 100000, 300000, 1000000})
+    for (SeedingMode mode : {SeedingMode::Uniform, SeedingMode::Loop}) {
+      SeedParams p;
+      p.particles = n;
+      p.mode = mode;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ParticleSet ps = seedParticles(s, index, p);
+      const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("[ time ] bunny %s target %d: %zu particles in %.3f s (%d threads)\n",
+                  mode == SeedingMode::Uniform ? "uniform" : "loop", n, ps.size(), sec, omp_get_max_threads());
+    }
+}
+
+}  // namespace
+}  // namespace hatch
