@@ -1,6 +1,30 @@
 #pragma once
 // The outline layer: visible contour (silhouette) and boundary edges of the welded
 // mesh, with hidden parts removed against the depth buffer.
+//
+// Steps: weld the soup (mesh/weld.h, tolerance 1e-6 of the bounding-box diagonal;
+// degenerate and duplicate triangles are ignored), map every edge to its incident
+// triangles, and pick
+//   * contour edges: two incident triangles that lie on the same side of the plane
+//     through the edge and the eye (orthographic: the plane through the edge along the
+//     viewing axis). For a consistently wound pair this is exactly "one front-, one
+//     back-facing" (sign of dot(normal, eye - centroid)); as it uses each triangle's
+//     own position relative to the shared edge, it needs no consistent winding, so
+//     soups with flipped faces get their true silhouette and not every edge. An
+//     edge-on triangle counts as back-facing (taking the second triangle with the
+//     winding consistent with the first), so silhouettes of axis-aligned views stay closed;
+//   * boundary edges (one incident triangle) and non-manifold edges (3 or more);
+//   * with `creases`, edges whose dihedral angle (between the normals, made
+//     consistent across the edge) exceeds creaseAngleDeg.
+// Each picked edge is sampled every `sampleStep` drawing units on the page; a sample
+// is visible when one of the (up to) 2x2 depth-buffer pixels around its projection is
+// background, belongs to a triangle incident to the edge, or is not nearer than the
+// sample minus the tolerance (depthTolerance plus a slope allowance of 1.5 pixels of
+// the edge's own depth change, capped at 2% of the diagonal). Visibility changes are
+// located by bisection. Visible pieces are chained into polylines through welded
+// vertices where exactly two pieces meet.
+// Output: drawing coordinates; empty soup -> empty layer. Deterministic for any
+// thread count.
 
 #include "hatch/draw/drawing.h"
 #include "hatch/view/camera.h"
@@ -11,13 +35,15 @@ namespace hatch {
 struct OutlineParams {
   double width = 0.5;          // pen width, drawing units... set by the CLI from the page
   double sampleStep = 0.5;     // visibility test every this many drawing units along an edge
-  double depthTolerance = 0.0; // model units; <= 0: 1e-3 of the bounding-box diagonal... see .cpp
+  double depthTolerance = 0.0; // model units; <= 0: 1e-3 of the bounding-box diagonal
   bool creases = false;        // also draw sharp feature edges (dihedral > creaseAngleDeg)
-  double creaseAngleDeg = 60;
+  double creaseAngleDeg = 60;  // degrees between the two face normals
 };
 
 // Edges between a front- and a back-facing triangle of the welded mesh, plus
 // boundary edges (and non-manifold edges), clipped to their visible parts.
+// `depth` must have been built from the same soup and camera (triangle indices are
+// the soup's). Throws Error(Usage) on a non-positive sampleStep.
 Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth, const OutlineParams& params);
 
 }  // namespace hatch

@@ -1,0 +1,220 @@
+// Tiled z-buffer rasterizer (pixel-centre sampling, perspective-correct depth, near
+// clipping), deterministic for any thread count: each tile is written by one loop
+// iteration and depth ties go to the lowest triangle index.
+#include "hatch/view/depth_buffer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+
+#include "hatch/core/error.h"
+
+namespace hatch {
+namespace {
+
+constexpr int kTile = 32;  // tile side, pixels
+constexpr float kFar = std::numeric_limits<float>::infinity();
+
+// A vertex in pixel coordinates; w = 1/depth (perspective) or depth (orthographic),
+// the quantity that is linear in screen space.
+struct ScreenVertex {
+  double x = 0, y = 0, w = 0;
+};
+using ScreenTri = std::array<ScreenVertex, 3>;
+
+struct Projector {
+  const Camera& cam;
+  double ppu;
+  ScreenVertex operator()(const Vec3& c) const {  // c: camera space
+    const Eigen::Vector4d clip = cam.projection * Eigen::Vector4d(c.x(), c.y(), c.z(), 1.0);
+    const double nx = clip.x() / clip.w(), ny = clip.y() / clip.w();
+    const double depth = -c.z();
+    return {0.5 * (nx + 1.0) * cam.width * ppu, 0.5 * (1.0 - ny) * cam.height * ppu,
+            cam.orthographic ? depth : 1.0 / depth};
+  }
+};
+
+// Sutherland-Hodgman clip of a camera-space triangle against depth >= near; fans the
+// result (3 or 4 vertices) into `out`.
+void clipNear(const std::array<Vec3, 3>& v, double nearPlane, std::vector<std::array<Vec3, 3>>& out) {
+  std::array<Vec3, 4> poly;
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& a = v[k];
+    const Vec3& b = v[(k + 1) % 3];
+    const double da = -a.z() - nearPlane, db = -b.z() - nearPlane;
+    if (da >= 0) poly[n++] = a;
+    if ((da >= 0) != (db >= 0)) poly[n++] = a + (da / (da - db)) * (b - a);
+  }
+  for (int k = 1; k + 1 < n; ++k) out.push_back({poly[0], poly[k], poly[k + 1]});
+}
+
+// Draws one screen triangle into the pixels of the tile [x0, x1) x [y0, y1).
+void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int x1, int y1, int cols,
+               float* depth, int* tri) {
+  const ScreenVertex &a = t[0], &b = t[1], &c = t[2];
+  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (!(std::abs(area) > 0) || !std::isfinite(area)) return;
+  const double minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
+  const double minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
+  // Pixel i's centre is i + 0.5: covered columns satisfy minX <= i + 0.5 <= maxX.
+  const int i0 = static_cast<int>(std::max<double>(x0, std::ceil(minX - 0.5)));
+  const int i1 = static_cast<int>(std::min<double>(x1 - 1, std::floor(maxX - 0.5)));
+  const int j0 = static_cast<int>(std::max<double>(y0, std::ceil(minY - 0.5)));
+  const int j1 = static_cast<int>(std::min<double>(y1 - 1, std::floor(maxY - 0.5)));
+  const double inv = 1.0 / area;
+  for (int j = j0; j <= j1; ++j) {
+    const double py = j + 0.5;
+    for (int i = i0; i <= i1; ++i) {
+      const double px = i + 0.5;
+      // Barycentric weights (positive inside for either winding).
+      const double l0 = ((c.x - b.x) * (py - b.y) - (c.y - b.y) * (px - b.x)) * inv;
+      const double l1 = ((a.x - c.x) * (py - c.y) - (a.y - c.y) * (px - c.x)) * inv;
+      const double l2 = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) * inv;
+      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      const double w = l0 * a.w + l1 * b.w + l2 * c.w;
+      const float d = static_cast<float>(perspective ? 1.0 / w : w);
+      const size_t k = static_cast<size_t>(j) * cols + i;
+      if (d < depth[k] || (d == depth[k] && id < tri[k])) {
+        depth[k] = d;
+        tri[k] = id;
+      }
+    }
+  }
+}
+
+// The screen triangles to draw: soup triangles wholly in front of the near plane
+// (by index) plus clipped pieces (with the index of the triangle they came from).
+struct ScreenScene {
+  std::vector<ScreenVertex> vertices;  // per soup vertex
+  std::vector<int> direct;             // soup triangles drawn from `vertices`
+  std::vector<ScreenTri> pieces;       // clipped pieces
+  std::vector<int> pieceTri;           // their soup triangle
+};
+
+ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
+  const int nv = static_cast<int>(soup.positions.size());
+  const int nt = static_cast<int>(soup.triangles.size());
+  std::vector<Vec3> camPos(nv);
+  ScreenScene s;
+  s.vertices.resize(nv);
+  const Projector proj{cam, ppu};
+  const Eigen::Matrix3d r = cam.view.block<3, 3>(0, 0);
+  const Vec3 tr = cam.view.block<3, 1>(0, 3);
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < nv; ++v) {
+    camPos[v] = r * soup.positions[v] + tr;
+    s.vertices[v] = proj(camPos[v]);
+  }
+  const bool clip = !cam.orthographic;
+  for (int t = 0; t < nt; ++t) {
+    const Tri& f = soup.triangles[t];
+    int inFront = 0;
+    for (int k : f) {
+      if (k < 0 || k >= nv) throw Error(Error::Kind::Input, "", "triangle index out of range");
+      inFront += !clip || -camPos[k].z() >= cam.nearPlane;
+    }
+    if (inFront == 3) {
+      s.direct.push_back(t);
+    } else if (inFront > 0) {
+      std::vector<std::array<Vec3, 3>> parts;
+      clipNear({camPos[f[0]], camPos[f[1]], camPos[f[2]]}, cam.nearPlane, parts);
+      for (const auto& p : parts) {
+        s.pieces.push_back({proj(p[0]), proj(p[1]), proj(p[2])});
+        s.pieceTri.push_back(t);
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double pixelsPerUnit)
+    : ppu_(pixelsPerUnit), camera_(camera) {
+  if (!(pixelsPerUnit > 0) || !std::isfinite(pixelsPerUnit))
+    throw Error(Error::Kind::Usage, "", "depth buffer resolution must be positive");
+  const double c = std::ceil(camera.width * ppu_), r = std::ceil(camera.height * ppu_);
+  if (!(c * r <= double(1 << 28))) throw Error(Error::Kind::Usage, "", "depth buffer too large");
+  cols_ = std::max(1, static_cast<int>(c));
+  rows_ = std::max(1, static_cast<int>(r));
+  depth_.assign(static_cast<size_t>(cols_) * rows_, kFar);
+  triangle_.assign(depth_.size(), -1);
+
+  const ScreenScene scene = project(soup, camera, ppu_);
+  const int nDirect = static_cast<int>(scene.direct.size());
+  const int nItems = nDirect + static_cast<int>(scene.pieces.size());
+  auto item = [&](int k) -> ScreenTri {
+    if (k >= nDirect) return scene.pieces[k - nDirect];
+    const Tri& f = soup.triangles[scene.direct[k]];
+    return {scene.vertices[f[0]], scene.vertices[f[1]], scene.vertices[f[2]]};
+  };
+  auto itemTri = [&](int k) { return k < nDirect ? scene.direct[k] : scene.pieceTri[k - nDirect]; };
+
+  // Bin items into tiles (counting sort; items stay in order inside a tile).
+  const int tilesX = (cols_ + kTile - 1) / kTile, tilesY = (rows_ + kTile - 1) / kTile;
+  std::vector<std::array<int, 4>> box(nItems);  // tile range tx0, ty0, tx1, ty1 (inclusive)
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nItems; ++k) {
+    const ScreenTri t = item(k);
+    auto tileOf = [](double v, int n) {
+      return static_cast<int>(std::clamp(std::floor((v - 0.5) / kTile), -1.0, double(n)));
+    };
+    const double minX = std::min({t[0].x, t[1].x, t[2].x}), maxX = std::max({t[0].x, t[1].x, t[2].x});
+    const double minY = std::min({t[0].y, t[1].y, t[2].y}), maxY = std::max({t[0].y, t[1].y, t[2].y});
+    box[k] = {std::max(0, tileOf(minX, tilesX)), std::max(0, tileOf(minY, tilesY)),
+              std::min(tilesX - 1, tileOf(maxX, tilesX)), std::min(tilesY - 1, tileOf(maxY, tilesY))};
+    if (!std::isfinite(minX + maxX + minY + maxY)) box[k] = {1, 1, 0, 0};
+  }
+  std::vector<int> start(static_cast<size_t>(tilesX) * tilesY + 1, 0);
+  for (const auto& b : box)
+    for (int ty = b[1]; ty <= b[3]; ++ty)
+      for (int tx = b[0]; tx <= b[2]; ++tx) ++start[static_cast<size_t>(ty) * tilesX + tx + 1];
+  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<int> entries(start.back()), fill(start.begin(), start.end() - 1);
+  for (int k = 0; k < nItems; ++k)
+    for (int ty = box[k][1]; ty <= box[k][3]; ++ty)
+      for (int tx = box[k][0]; tx <= box[k][2]; ++tx) entries[fill[static_cast<size_t>(ty) * tilesX + tx]++] = k;
+
+  // Rasterize tiles; each iteration writes only its own tile's pixels.
+  const bool perspective = !camera.orthographic;
+  const int nTiles = tilesX * tilesY;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int tile = 0; tile < nTiles; ++tile) {
+    const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
+    const int x1 = std::min(cols_, x0 + kTile), y1 = std::min(rows_, y0 + kTile);
+    for (int e = start[tile]; e < start[tile + 1]; ++e)
+      rasterize(item(entries[e]), itemTri(entries[e]), perspective, x0, y0, x1, y1, cols_, depth_.data(),
+                triangle_.data());
+  }
+}
+
+double DepthBuffer::depthAt(double x, double y) const {
+  const double i = std::floor(x * ppu_), j = std::floor(y * ppu_);
+  if (!(i >= 0 && j >= 0 && i < cols_ && j < rows_)) return INFINITY;
+  return pixelDepth(static_cast<int>(i), static_cast<int>(j));
+}
+
+int DepthBuffer::triangleAt(double x, double y) const {
+  const double i = std::floor(x * ppu_), j = std::floor(y * ppu_);
+  if (!(i >= 0 && j >= 0 && i < cols_ && j < rows_)) return -1;
+  return pixelTriangle(static_cast<int>(i), static_cast<int>(j));
+}
+
+double DepthBuffer::farthestAround(double x, double y) const {
+  const double fi = std::floor(x * ppu_ - 0.5), fj = std::floor(y * ppu_ - 0.5);
+  if (!(fi >= 0 && fj >= 0 && fi + 1 < cols_ && fj + 1 < rows_)) return INFINITY;
+  const int i = static_cast<int>(fi), j = static_cast<int>(fj);
+  return std::max({pixelDepth(i, j), pixelDepth(i + 1, j), pixelDepth(i, j + 1), pixelDepth(i + 1, j + 1)});
+}
+
+bool DepthBuffer::visible(const Vec3& p, double tolerance) const {
+  const Vec3 q = camera_.toDrawing(p);
+  if (!camera_.orthographic && !(q.z() >= camera_.nearPlane)) return false;
+  return q.z() <= farthestAround(q.x(), q.y()) + tolerance;
+}
+
+}  // namespace hatch

@@ -1,0 +1,86 @@
+// Edge -> incident triangles map (handles boundary, manifold and 3+ face edges).
+#include "edge_map.h"
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+
+#include <Eigen/Geometry>
+
+namespace hatch::view_detail {
+namespace {
+
+// Counting sort of items by key in [0, n): returns bucket starts (size n + 1) and
+// fills `order` with item indices, stable inside a bucket.
+template <class KeyOf>
+std::vector<int> bucketSort(int items, int n, KeyOf key, std::vector<int>& order) {
+  std::vector<int> start(static_cast<size_t>(n) + 1, 0);
+  for (int k = 0; k < items; ++k) ++start[key(k) + 1];
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  order.assign(items, 0);
+  for (int k = 0; k < items; ++k) order[fill[key(k)]++] = k;
+  return start;
+}
+
+}  // namespace
+
+std::vector<char> usableTriangles(const TriangleSoup& mesh) {
+  const int nt = static_cast<int>(mesh.triangles.size());
+  const int nv = static_cast<int>(mesh.positions.size());
+  std::vector<char> usable(nt, 0);
+  std::vector<std::array<int, 3>> sorted(nt);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < nt; ++t) {
+    std::array<int, 3> f = mesh.triangles[t];
+    std::sort(f.begin(), f.end());
+    sorted[t] = f;
+    if (f[0] < 0 || f[2] >= nv || f[0] == f[1] || f[1] == f[2]) continue;
+    const Tri& g = mesh.triangles[t];
+    const Vec3 n = (mesh.positions[g[1]] - mesh.positions[g[0]]).cross(mesh.positions[g[2]] - mesh.positions[g[0]]);
+    usable[t] = n.squaredNorm() > 0;
+  }
+  // Repeats: bucket by the smallest vertex, sort each bucket by (triple, index).
+  std::vector<int> order;
+  auto key = [&](int t) { return usable[t] ? sorted[t][0] : 0; };
+  std::vector<int> start = bucketSort(nt, std::max(nv, 1), key, order);
+  for (int v = 0; v < std::max(nv, 1); ++v) {
+    auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];
+    std::sort(lo, hi, [&](int x, int y) { return std::tie(sorted[x], x) < std::tie(sorted[y], y); });
+    for (auto it = lo; it != hi; ++it)
+      if (it != lo && usable[*it] && usable[*(it - 1)] && sorted[*it] == sorted[*(it - 1)]) usable[*it] = 0;
+  }
+  return usable;
+}
+
+EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable) {
+  EdgeMap map;
+  const int nt = static_cast<int>(mesh.triangles.size());
+  const int nv = std::max(1, static_cast<int>(mesh.positions.size()));
+  std::vector<Side> all;
+  all.reserve(static_cast<size_t>(3) * nt);
+  for (int t = 0; t < nt; ++t) {
+    if (!usable[t]) continue;
+    const Tri& f = mesh.triangles[t];
+    for (int k = 0; k < 3; ++k) all.push_back({t, f[k], f[(k + 1) % 3]});
+  }
+  std::vector<int> order;
+  auto key = [&](int s) { return std::min(all[s].from, all[s].to); };
+  std::vector<int> start = bucketSort(static_cast<int>(all.size()), nv, key, order);
+  map.sides.reserve(all.size());
+  for (int v = 0; v < nv; ++v) {
+    auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];
+    auto other = [&](int s) { return std::max(all[s].from, all[s].to); };
+    std::sort(lo, hi, [&](int x, int y) { return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri); });
+    for (auto it = lo; it != hi; ++it) {
+      const int b = other(*it);
+      if (map.edges.empty() || map.edges.back().a != v || map.edges.back().b != b)
+        map.edges.push_back({v, b, static_cast<int>(map.sides.size()), 0});
+      map.sides.push_back(all[*it]);
+      ++map.edges.back().count;
+    }
+  }
+  return map;
+}
+
+}  // namespace hatch::view_detail
