@@ -26,6 +26,10 @@ struct SphParams {
   Vec3 gravityDirection = Vec3(0, 0, -1);  // unit, model coords: set to the view direction
   KernelType kernel = KernelType::M5;
   bool sphNormals = false;      // also compute eq. (7)
+  // Added by sph (not in the lead's first contract):
+  int kernelDimension = 2;      // kernel normalisation: 2 for a surface (SPH-NOTES), 1 or 3
+  double neighbourSkin = 0.25;  // extra search radius / h; the list is rebuilt when a particle
+                                // has moved more than half of it since the last build (0: every step)
 };
 
 struct SphReport {
@@ -35,6 +39,12 @@ struct SphReport {
   bool sloshing = false;        // the flow turned away from the projected gravity
   double seconds_neighbours = 0, seconds_forces = 0, seconds_collision = 0;
   int neighbourRebuilds = 0;
+  // Added by sph:
+  double alignment = 0;         // mean cos(v_tan, projected gravity) after the last step, over
+                                // particles where both are non-negligible (1: identical directions)
+  int sloshingStep = -1;        // first step at which sloshing was detected, -1 if never
+  double gravity = 0;           // |g|, model units / s^2 (params.gravity x bounding-box diagonal)
+  double meanNeighbours = 0;    // mean neighbour-list length at the last build (skin included)
 };
 
 class SphSolver {

@@ -1,0 +1,284 @@
+// Weakly compressible SPH of an inviscid fluid on the surface (paper section 3.1,
+// eqs. 3-6, XSPH) with particle-triangle collision (section 4).
+//
+// Units and defaults (scale-free): L = bounding-box diagonal of the particles,
+// |g| = params.gravity x L per s^2. With dt = 0.25 h / c (Morris 1997 CFL) and
+// c = 10 v_max (Monaghan 1994), where v_max = |g| x steps x dt is the speed a particle
+// reaches accelerating freely for the whole run, the two conditions close to
+// c = sqrt(2.5 |g| h steps): the Mach number at the end of the run is 0.1 whatever
+// the model's size or the step count. The body-force limit 0.25 sqrt(h / |g|) is then
+// always met; it is applied when c is given by the user.
+
+#include "hatch/sph/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "hatch/core/error.h"
+#include "hatch/geometry/triangle_index.h"
+#include "sph_internal.h"
+
+namespace hatch {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+[[noreturn]] void usage(const std::string& what) { throw Error(Error::Kind::Usage, "", "SPH: " + what); }
+
+void validate(const ParticleSet& p, const SphParams& params) {
+  const size_t n = p.position.size();
+  if (params.steps < 0) usage("steps must be >= 0");
+  if (!(params.rho0 > 0.0)) usage("rho0 must be positive");
+  if (!(params.smoothing > 0.0)) usage("smoothing (h / spacing) must be positive");
+  if (!(params.xsph >= 0.0 && params.xsph <= 1.0)) usage("XSPH epsilon must be in [0, 1]");
+  if (!(params.gravity >= 0.0) || !std::isfinite(params.gravity)) usage("gravity must be finite and >= 0");
+  if (params.gravity > 0.0 && !(params.gravityDirection.norm() > 0.0)) usage("gravity direction is zero");
+  if (!(params.neighbourSkin >= 0.0)) usage("neighbour skin must be >= 0");
+  if (!std::isfinite(params.dt) || !std::isfinite(params.soundSpeed)) usage("dt and sound speed must be finite");
+  if (params.dt == 0.0 || params.soundSpeed == 0.0) usage("dt and sound speed must be > 0 (or < 0 for automatic)");
+  if (p.mass.size() != n) usage("particles need one mass each");
+  if (!p.velocity.empty() && p.velocity.size() != n) usage("velocity count differs from position count");
+  for (double m : p.mass)
+    if (!(m > 0.0) || !std::isfinite(m)) usage("particle masses must be positive and finite");
+  for (const Vec3& x : p.position)
+    if (!x.allFinite()) usage("particle positions must be finite");
+}
+
+}  // namespace
+
+struct SphSolver::Impl {
+  Impl(ParticleSet particles, const TriangleIndex& surface, const SphParams& params);
+  void chooseTimeStep();
+  void updateNeighbours();
+  void checkMotion() const;
+  void checkDensity();
+  void measureAlignment();
+  [[noreturn]] void diverged(const std::string& cause) const;
+
+  const TriangleIndex& surface;
+  SphParams params;
+  Kernel kernel;
+  FluidState s;
+  std::vector<int> order;  // internal index -> caller's index
+  NeighbourList neighbours;
+  std::vector<Vec3> builtAt;  // positions at the last neighbour build
+  std::vector<double> drhoDt;
+  std::vector<Vec3> accel, scratch, sphNormals;
+  Vec3 gravity = Vec3::Zero(), center = Vec3::Zero();
+  double diagonal = 0.0, spacing = 0.0, maxAlignment = -1.0;
+  SphReport report;
+  mutable ParticleSet out;
+  mutable bool dirty = true;
+};
+
+SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams& prm)
+    : surface(surf), params(prm), kernel(prm.kernel, 1.0, prm.kernelDimension) {
+  validate(p, params);
+  const long n = static_cast<long>(p.size());
+  // Internal Morton order for memory locality (SPH-NOTES: queries in Z-order).
+  order = mortonOrder(p.position);
+  s.position.resize(n);
+  s.velocity.assign(n, Vec3::Zero());
+  s.mass.resize(n);
+  double area = 0.0;
+  for (long k = 0; k < n; ++k) {
+    s.position[k] = p.position[order[k]];
+    if (!p.velocity.empty()) s.velocity[k] = p.velocity[order[k]];
+    s.mass[k] = params.rho0 * p.mass[order[k]];  // seeding gives mass for rho0 = 1
+    area += p.mass[order[k]];
+  }
+  // Spacing from the seeder, else the square root of the area per particle.
+  spacing = p.spacing > 0.0 ? p.spacing : (n > 0 ? std::sqrt(area / n) : 1.0);
+  kernel = Kernel(params.kernel, params.smoothing * spacing, params.kernelDimension);
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+  if (n > 0) { lo = hi = s.position[0]; }
+  for (const Vec3& x : s.position) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
+  center = 0.5 * (lo + hi);
+  diagonal = std::max((hi - lo).norm(), spacing);
+  report.gravity = params.gravity * diagonal;
+  if (params.gravity > 0.0) gravity = report.gravity * params.gravityDirection.normalized();
+  chooseTimeStep();
+  // Start at rest density on the surface (collision sets T, n_T and v_tan).
+  s.density.assign(n, params.rho0);
+  collide(s, surface);
+  equationOfState(s, report.soundSpeed, params.rho0);
+}
+
+void SphSolver::Impl::chooseTimeStep() {
+  const double h = kernel.h();
+  const double a = report.gravity > 0.0 ? report.gravity : diagonal;  // reference acceleration, L/s^2
+  const double steps = std::max(params.steps, 1);
+  double c = params.soundSpeed, dt = params.dt;
+  if (c < 0.0 && dt < 0.0) {
+    c = std::sqrt(2.5 * a * h * steps);  // c = 10 |g| steps dt with dt = 0.25 h / c
+    dt = 0.25 * h / c;
+  } else if (c < 0.0) {
+    c = 10.0 * a * steps * dt;  // 10 x the speed reached in the run
+  } else if (dt < 0.0) {
+    dt = std::min(0.25 * h / c, 0.25 * std::sqrt(h / a));  // CFL and body-force limits
+  }
+  report.dt = dt;
+  report.soundSpeed = c;
+  report.smoothingLength = h;
+}
+
+void SphSolver::Impl::diverged(const std::string& cause) const {
+  std::ostringstream m;
+  m << "SPH solver diverged at step " << report.steps << " (dt too large for c and h: dt = " << report.dt
+    << " s, c = " << report.soundSpeed << ", h = " << kernel.h() << ", CFL limit 0.25 h / c = "
+    << 0.25 * kernel.h() / report.soundSpeed << " s): " << cause;
+  throw Error(Error::Kind::Runtime, "", m.str());
+}
+
+void SphSolver::Impl::updateNeighbours() {
+  const long n = static_cast<long>(s.size());
+  const double skin = params.neighbourSkin * kernel.h();
+  double moved2 = 0.0;  // max is exact: the reduction is thread-count independent
+  if (!neighbours.offset.empty() && skin > 0.0) {
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+    for (long i = 0; i < n; ++i) moved2 = std::max(moved2, (s.position[i] - builtAt[i]).squaredNorm());
+    if (moved2 < 0.25 * skin * skin) return;  // everybody moved less than half the skin
+  }
+  const auto t0 = Clock::now();
+  neighbours = findNeighbours(s.position, kernel.support() + skin);
+  builtAt = s.position;
+  report.neighbourRebuilds += 1;
+  report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.index.size()) / n : 0.0;
+  report.seconds_neighbours += secondsSince(t0);
+}
+
+// After advection, before collision: NaN, a step longer than h, far outside the box.
+void SphSolver::Impl::checkMotion() const {
+  const long n = static_cast<long>(s.size());
+  double maxStep = 0.0, maxOut = 0.0;
+  long bad = 0;
+#pragma omp parallel for schedule(static) reduction(max : maxStep, maxOut) reduction(+ : bad)
+  for (long i = 0; i < n; ++i) {
+    if (!s.position[i].allFinite() || !s.velocity[i].allFinite()) { ++bad; continue; }
+    maxStep = std::max(maxStep, s.velocity[i].norm() * report.dt);
+    maxOut = std::max(maxOut, (s.position[i] - center).norm());
+  }
+  if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite position or velocity");
+  if (maxOut > diagonal) diverged("a particle left the bounding box by more than its half diagonal");
+  if (maxStep > kernel.h()) diverged("a particle moved more than h in one step");
+}
+
+void SphSolver::Impl::checkDensity() {
+  const long n = static_cast<long>(s.size());
+  double lo = 1.0, hi = 1.0;
+  long bad = 0;
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : bad)
+  for (long i = 0; i < n; ++i) {
+    const double ratio = s.density[i] / params.rho0;
+    if (!std::isfinite(ratio)) { ++bad; continue; }
+    lo = std::min(lo, ratio);
+    hi = std::max(hi, ratio);
+  }
+  if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite density");
+  if (lo < 0.5 || hi > 2.0)
+    diverged("density ratio rho / rho0 reached [" + std::to_string(lo) + ", " + std::to_string(hi) +
+             "], outside [0.5, 2]");
+  report.maxDensityError = std::max(hi - 1.0, 1.0 - lo);
+}
+
+// Mean cos(v_tan, g - (g.n) n) where both are non-negligible; sloshing when it falls
+// below 0.5 after having been above 0.9 (SPH-NOTES: "What the flow converges to").
+void SphSolver::Impl::measureAlignment() {
+  const long n = static_cast<long>(s.size());
+  const double gMag = gravity.norm();
+  if (gMag == 0.0 || n == 0) return;
+  std::vector<double> cosine(n, 2.0);  // 2: not counted
+  const double vTiny = 1e-9 * gMag * report.dt;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const Vec3 gt = gravity - gravity.dot(s.normal[i]) * s.normal[i];
+    const double gn = gt.norm(), vn = s.velocity[i].norm();
+    if (gn > 0.1 * gMag && vn > vTiny) cosine[i] = s.velocity[i].dot(gt) / (gn * vn);
+  }
+  double sum = 0.0;
+  long count = 0;
+  for (long i = 0; i < n; ++i)  // serial: a fixed summation order
+    if (cosine[i] <= 1.5) { sum += cosine[i]; ++count; }
+  if (count == 0) return;
+  report.alignment = sum / count;
+  maxAlignment = std::max(maxAlignment, report.alignment);
+  if (!report.sloshing && maxAlignment > 0.9 && report.alignment < 0.5) {
+    report.sloshing = true;
+    report.sloshingStep = report.steps;
+  }
+}
+
+SphSolver::SphSolver(ParticleSet particles, const TriangleIndex& surface, const SphParams& params)
+    : impl_(std::make_unique<Impl>(std::move(particles), surface, params)) {}
+
+SphSolver::~SphSolver() = default;
+
+void SphSolver::step() {
+  Impl& m = *impl_;
+  FluidState& s = m.s;
+  const long n = static_cast<long>(s.size());
+  const double dt = m.report.dt;
+  m.report.steps += 1;
+  m.dirty = true;
+  m.updateNeighbours();
+  // Forces from the state at t (pressure from eq. 4 at the end of the last step): continuity (3), pressure (5) + gravity, Euler updates (3, 6), XSPH.
+  auto t0 = Clock::now();
+  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    s.density[i] += dt * m.drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
+    s.velocity[i] += dt * m.accel[i];  // eq. (6)
+  }
+  xsphCorrection(s, m.neighbours, m.kernel, m.params.xsph, m.scratch);
+  // Advection x += v dt.
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];
+  m.report.seconds_forces += secondsSince(t0);
+  m.checkMotion();
+  // Collision with the triangles: back on the surface, v_tan only.
+  t0 = Clock::now();
+  collide(s, m.surface);
+  m.report.seconds_collision += secondsSince(t0);
+  m.checkDensity();
+  equationOfState(s, m.report.soundSpeed, m.params.rho0);  // eq. (4) for the new densities
+  m.measureAlignment();
+  if (m.params.sphNormals) sphNormal(s, m.neighbours, m.kernel, m.sphNormals);
+}
+
+void SphSolver::run(const std::function<void(int)>& onStep) {
+  for (int k = 1; k <= impl_->params.steps; ++k) {
+    step();
+    if (onStep) onStep(k);
+  }
+}
+
+const ParticleSet& SphSolver::particles() const {
+  const Impl& m = *impl_;
+  if (!m.dirty) return m.out;
+  // Back to the caller's particle order.
+  const FluidState& s = m.s;
+  const size_t n = s.size();
+  ParticleSet& o = m.out;
+  o.position.resize(n); o.velocity.resize(n); o.triangle.resize(n); o.normal.resize(n);
+  o.mass.resize(n); o.density.resize(n); o.pressure.resize(n);
+  o.sphNormal.assign(m.params.sphNormals && m.sphNormals.size() == n ? n : 0, Vec3::Zero());
+  for (size_t k = 0; k < n; ++k) {
+    const int i = m.order[k];
+    o.position[i] = s.position[k]; o.velocity[i] = s.velocity[k]; o.triangle[i] = s.triangle[k];
+    o.normal[i] = s.normal[k]; o.mass[i] = s.mass[k]; o.density[i] = s.density[k];
+    o.pressure[i] = s.pressure[k];
+    if (!o.sphNormal.empty()) o.sphNormal[i] = m.sphNormals[k];
+  }
+  o.spacing = m.spacing;
+  o.smoothingLength = m.kernel.h();
+  m.dirty = false;
+  return o;
+}
+
+SphReport SphSolver::report() const { return impl_->report; }
+
+}  // namespace hatch

@@ -1,0 +1,69 @@
+#pragma once
+// Internal pieces of the SPH solver (not part of the public contract).
+// All arrays are indexed by the solver's internal particle order (Morton order of
+// the initial positions), one slot per particle; every parallel loop writes only
+// its own slot, so results do not depend on the thread count.
+
+#include <vector>
+
+#include "hatch/core/types.h"
+#include "hatch/sph/kernel.h"
+
+namespace hatch {
+
+class TriangleIndex;
+
+// Compressed neighbour lists: the neighbours of particle i (itself excluded, in
+// increasing index order) are index[offset[i] .. offset[i+1]).
+struct NeighbourList {
+  std::vector<long> offset;  // size N + 1
+  std::vector<int> index;
+  double radius = 0.0;       // search radius used, model units
+  size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
+};
+
+// Permutation sorting the points along a Morton (Z-order) curve of their bounding
+// box; ties keep index order. order[k] = original index of the k-th point.
+std::vector<int> mortonOrder(const std::vector<Vec3>& points);
+
+// All pairs closer than `radius` (model units) through a nanoflann kd-tree, queried
+// in index order (Morton order once the points are sorted).
+NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius);
+
+// The fluid state the step functions read and write.
+struct FluidState {
+  std::vector<Vec3> position, velocity, normal;
+  std::vector<int> triangle;
+  std::vector<double> mass, density, pressure;
+  size_t size() const { return position.size(); }
+};
+
+// Tangent-plane SPH gradient of W at particle i (SPH-NOTES: "project neighbour
+// offsets onto the particle's tangent plane"): P_i (dW/dr x_ij / r), P_i = I - n_i n_i^T.
+inline Vec3 tangentGradient(const Kernel& kernel, const Vec3& xij, double r, const Vec3& ni) {
+  if (r <= 0.0) return Vec3::Zero();
+  const Vec3 g = (kernel.derivative(r) / r) * xij;
+  return g - g.dot(ni) * ni;
+}
+
+// Eq. (4): p_i = c^2 (rho_i - rho0).
+void equationOfState(FluidState& s, double soundSpeed, double rho0);
+
+// Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t.
+void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
+                std::vector<double>& drhoDt, std::vector<Vec3>& accel);
+
+// XSPH velocity correction (paper, after eq. 6) with epsilon `eps`; `scratch` is
+// resized to N and receives the corrected velocities before they are swapped in.
+void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double eps,
+                    std::vector<Vec3>& scratch);
+
+// Collision (paper section 4): each particle is put back at its closest point on
+// the triangles, gets that triangle and its normal n_T, and keeps only
+// v - (v.n_T) n_T. A degenerate triangle (zero normal) keeps the previous normal.
+void collide(FluidState& s, const TriangleIndex& surface);
+
+// Eq. (7): n_i = sum_j grad_i W(x_ij) m_j / rho_j (full 3D gradient, 1/length).
+void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, std::vector<Vec3>& out);
+
+}  // namespace hatch

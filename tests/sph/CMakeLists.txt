@@ -1,0 +1,3 @@
+hatch_test(sph_test
+  SOURCES kernel_test.cpp interpolation_test.cpp solver_test.cpp baseline_test.cpp
+  LIBS hatch_sph OpenMP::OpenMP_CXX)
