@@ -3,6 +3,7 @@
 #include "hatch/draw/paths.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "point_index.h"
@@ -79,13 +80,28 @@ Stroke joinPieces(std::vector<Stroke>& strokes, const std::vector<Piece>& chain,
   return out;
 }
 
+// Endpoints of the input strokes in one kd-tree, shared by merging and ordering
+// (chain ends are input endpoints, so the tree is built once). Input stroke i owns
+// ids 2i (first point) and 2i+1 (last point); `ofStroke[k]` are the ids of the
+// current stroke k's first and last points.
+struct Endpoints {
+  PointIndex index;
+  std::vector<std::array<int, 2>> ofStroke;
+  explicit Endpoints(const std::vector<Stroke>& strokes) : index(endpointsOf(strokes)) {
+    for (size_t i = 0; i < strokes.size(); ++i)
+      ofStroke.push_back({static_cast<int>(2 * i), static_cast<int>(2 * i + 1)});
+  }
+};
+
 // Step 1: chains of strokes whose endpoints meet within `tol` become one stroke.
 // Chains are grown in input order (the first untaken stroke seeds the next chain).
-std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, double tol, double layerWidth) {
-  if (tol < 0 || strokes.size() < 2) return strokes;
-  PointIndex index(endpointsOf(strokes));
+// Consumes ep.index; sets ep.ofStroke for the merged strokes.
+std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, Endpoints& ep, double tol, double layerWidth) {
+  if (tol < 0) return strokes;
+  PointIndex& index = ep.index;
   const double tol2 = tol * tol;
   std::vector<Stroke> merged;
+  ep.ofStroke.clear();
   for (size_t s = 0; s < strokes.size(); ++s) {
     if (!index.isLive(static_cast<int>(2 * s))) continue;
     index.remove(static_cast<int>(2 * s));
@@ -95,6 +111,9 @@ std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, double tol, double
     std::vector<Piece> chain(before.rbegin(), before.rend());
     chain.push_back({static_cast<int>(s), false});
     chain.insert(chain.end(), after.begin(), after.end());
+    const Piece& first = chain.front();
+    const Piece& last = chain.back();
+    ep.ofStroke.push_back({2 * first.stroke + (first.reversed ? 1 : 0), 2 * last.stroke + (last.reversed ? 0 : 1)});
     merged.push_back(joinPieces(strokes, chain, layerWidth));
   }
   return merged;
@@ -124,8 +143,9 @@ struct Tour {
   }
 };
 
-// Candidate lists for 2-opt: the k nearest endpoints of every endpoint (flat,
-// k per endpoint, -1 padded) and of the origin. Queried in tree order for locality.
+// Candidate lists for 2-opt: the k nearest live endpoints of every endpoint (flat,
+// k per tour endpoint, -1 padded) and of the origin, in tour endpoint ids.
+// Queried in tree order for locality.
 struct Candidates {
   int k = 0;
   std::vector<int> ofEndpoint;
@@ -133,31 +153,39 @@ struct Candidates {
   const int* of(int endpoint) const { return ofEndpoint.data() + static_cast<size_t>(endpoint) * k; }
 };
 
-Candidates nearestEndpoints(const PointIndex& index, int k) {
+Candidates nearestEndpoints(const PointIndex& index, const std::vector<int>& toTour, int k) {
   Candidates c;
   c.k = k;
-  c.ofEndpoint.assign(index.size() * static_cast<size_t>(k), -1);
-  for (const int e : index.treeOrder()) index.kNearest(index.point(e), k, c.ofEndpoint.data() + static_cast<size_t>(e) * k);
+  c.ofEndpoint.assign(static_cast<size_t>(index.liveCount()) * static_cast<size_t>(k), -1);
+  const auto translate = [&](int* ids, int count) {
+    for (int i = 0; i < count; ++i) ids[i] = toTour[static_cast<size_t>(ids[i])];
+  };
+  for (const int e : index.treeOrder()) {
+    const int t = toTour[static_cast<size_t>(e)];
+    if (t < 0) continue;
+    int* out = c.ofEndpoint.data() + static_cast<size_t>(t) * k;
+    translate(out, index.kNearest(index.point(e), k, out));
+  }
   c.ofOrigin.assign(static_cast<size_t>(k), -1);
-  index.kNearest(Vec2::Zero(), k, c.ofOrigin.data());
+  translate(c.ofOrigin.data(), index.kNearest(Vec2::Zero(), k, c.ofOrigin.data()));
   return c;
 }
 
 // Step 3a: greedy nearest endpoint from the origin (consumes the index).
-Tour greedyTour(std::vector<Vec2> ends, PointIndex& index) {
+Tour greedyTour(const std::vector<Stroke>& strokes, Endpoints& ep, const std::vector<int>& toTour) {
   Tour tour;
-  tour.ends = std::move(ends);
-  const size_t n = tour.ends.size() / 2;
+  tour.ends = endpointsOf(strokes);
+  const size_t n = strokes.size();
   tour.stroke.reserve(n);
   tour.rev.reserve(n);
   tour.pos.assign(n, -1);
   Vec2 at = Vec2::Zero();
-  while (index.liveCount() > 0) {
-    const int hit = index.nearest(at);
+  while (ep.index.liveCount() > 0) {
+    const int hit = toTour[static_cast<size_t>(ep.index.nearest(at))];
     const int t = hit / 2;
     const bool reversed = (hit % 2) == 1;
-    index.remove(2 * t);
-    index.remove(2 * t + 1);
+    ep.index.remove(ep.ofStroke[static_cast<size_t>(t)][0]);
+    ep.index.remove(ep.ofStroke[static_cast<size_t>(t)][1]);
     tour.pos[static_cast<size_t>(t)] = static_cast<int>(tour.stroke.size());
     tour.stroke.push_back(t);
     tour.rev.push_back(reversed ? 1 : 0);
@@ -214,14 +242,21 @@ bool improvePass(Tour& tour, const Candidates& cand) {
   return improved;
 }
 
-// Step 3: greedy order, then up to `passes` 2-opt passes.
-Tour orderStrokes(const std::vector<Stroke>& strokes, int passes) {
-  constexpr int kNeighbours = 8;
-  std::vector<Vec2> ends = endpointsOf(strokes);
-  PointIndex index(ends);
+// Step 3: greedy order, then up to `passes` 2-opt passes. The live endpoints of
+// ep.index become exactly those of `strokes` (ep.ofStroke); the index is consumed.
+Tour orderStrokes(const std::vector<Stroke>& strokes, Endpoints& ep, int passes) {
+  constexpr int kNeighbours = 6;
+  std::vector<char> live(ep.index.size(), 0);
+  std::vector<int> toTour(ep.index.size(), -1);
+  for (size_t k = 0; k < strokes.size(); ++k)
+    for (int end = 0; end < 2; ++end) {
+      live[static_cast<size_t>(ep.ofStroke[k][static_cast<size_t>(end)])] = 1;
+      toTour[static_cast<size_t>(ep.ofStroke[k][static_cast<size_t>(end)])] = static_cast<int>(2 * k) + end;
+    }
+  ep.index.setLive(live);
   Candidates cand;
-  if (passes > 0) cand = nearestEndpoints(index, kNeighbours);
-  Tour tour = greedyTour(std::move(ends), index);
+  if (passes > 0) cand = nearestEndpoints(ep.index, toTour, kNeighbours);
+  Tour tour = greedyTour(strokes, ep, toTour);
   for (int pass = 0; pass < passes; ++pass)
     if (!improvePass(tour, cand)) break;
   return tour;
@@ -263,14 +298,27 @@ void optimizePaths(Layer& layer, const PathParams& params) {
   for (Stroke& s : layer.strokes)
     if (s.points.size() >= 2) strokes.push_back(std::move(s));
   layer.strokes.clear();
+  if (strokes.empty()) return;
 
-  strokes = mergeStrokes(std::move(strokes), params.mergeTolerance, layer.width);
-  std::erase_if(strokes, [&](const Stroke& s) { return polylineLength(s.points) < params.minLength; });
+  Endpoints ep(strokes);
+  strokes = mergeStrokes(std::move(strokes), ep, params.mergeTolerance, layer.width);
+  // Step 2: drop short strokes (their endpoint ids go with them)
+  size_t kept = 0;
+  for (size_t k = 0; k < strokes.size(); ++k) {
+    if (polylineLength(strokes[k].points) < params.minLength) continue;
+    if (kept != k) {  // (a self-move would empty the vectors)
+      strokes[kept] = std::move(strokes[k]);
+      ep.ofStroke[kept] = ep.ofStroke[k];
+    }
+    ++kept;
+  }
+  strokes.resize(kept);
+  ep.ofStroke.resize(kept);
   if (!params.order || strokes.empty()) {
     layer.strokes = std::move(strokes);
     return;
   }
-  const Tour tour = orderStrokes(strokes, params.improvePasses);
+  const Tour tour = orderStrokes(strokes, ep, params.improvePasses);
   layer.strokes = applyTour(strokes, tour);
 }
 

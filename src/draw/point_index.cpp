@@ -11,14 +11,24 @@ constexpr int kLeafSize = 8;
 PointIndex::PointIndex(const std::vector<Vec2>& points)
     : points_(points), leafOf_(points.size(), -1), live_(points.size(), 1) {
   entries_.reserve(points_.size());
-  for (size_t i = 0; i < points_.size(); ++i) entries_.push_back({points_[i], static_cast<int>(i)});
+  Cell all{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+           {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+  for (size_t i = 0; i < points_.size(); ++i) {
+    entries_.push_back({points_[i], static_cast<int>(i)});
+    for (int a = 0; a < 2; ++a) {
+      all.lo[a] = std::min(all.lo[a], points_[i][a]);
+      all.hi[a] = std::max(all.hi[a], points_[i][a]);
+    }
+  }
   if (!points_.empty()) {
     nodes_.reserve(4 * points_.size() / kLeafSize + 4);
-    build(0, static_cast<int>(points_.size()), -1);
+    build(0, static_cast<int>(points_.size()), -1, all);
   }
 }
 
-int PointIndex::build(int begin, int end, int parent) {
+// `cell` bounds the range (not tightly); it only chooses the split axis. Tight boxes
+// are computed at the leaves and merged upwards, so each level costs one nth_element.
+int PointIndex::build(int begin, int end, int parent, const Cell& cell) {
   const int self = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   Node node;
@@ -26,32 +36,56 @@ int PointIndex::build(int begin, int end, int parent) {
   node.end = end;
   node.parent = parent;
   node.live = end - begin;
-  // Bounding box of the range
-  node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
-  node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
-  for (int i = begin; i < end; ++i) {
-    const Vec2& p = entries_[static_cast<size_t>(i)].p;
-    for (int a = 0; a < 2; ++a) {
-      node.lo[a] = std::min(node.lo[a], p[a]);
-      node.hi[a] = std::max(node.hi[a], p[a]);
-    }
-  }
   if (end - begin <= kLeafSize) {
-    for (int i = begin; i < end; ++i) leafOf_[static_cast<size_t>(entries_[static_cast<size_t>(i)].id)] = self;
+    node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
+    node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
+    for (int i = begin; i < end; ++i) {
+      const Entry& e = entries_[static_cast<size_t>(i)];
+      leafOf_[static_cast<size_t>(e.id)] = self;
+      for (int a = 0; a < 2; ++a) {
+        node.lo[a] = std::min(node.lo[a], e.p[a]);
+        node.hi[a] = std::max(node.hi[a], e.p[a]);
+      }
+    }
     nodes_[static_cast<size_t>(self)] = node;
     return self;
   }
-  // Split at the median of the wider axis (ties by id: the layout is deterministic)
-  const int axis = (node.hi[0] - node.lo[0]) >= (node.hi[1] - node.lo[1]) ? 0 : 1;
+  // Split at the median of the cell's wider axis (ties by id: the layout is deterministic)
+  const int axis = (cell.hi[0] - cell.lo[0]) >= (cell.hi[1] - cell.lo[1]) ? 0 : 1;
   const int mid = begin + (end - begin) / 2;
   std::nth_element(entries_.begin() + begin, entries_.begin() + mid, entries_.begin() + end,
                    [axis](const Entry& a, const Entry& b) {
                      return a.p[axis] < b.p[axis] || (a.p[axis] == b.p[axis] && a.id < b.id);
                    });
-  node.left = build(begin, mid, self);
-  node.right = build(mid, end, self);
+  const double split = entries_[static_cast<size_t>(mid)].p[axis];
+  Cell lower = cell, upper = cell;
+  lower.hi[axis] = split;
+  upper.lo[axis] = split;
+  node.left = build(begin, mid, self, lower);
+  node.right = build(mid, end, self, upper);
+  const Node& l = nodes_[static_cast<size_t>(node.left)];
+  const Node& r = nodes_[static_cast<size_t>(node.right)];
+  for (int a = 0; a < 2; ++a) {
+    node.lo[a] = std::min(l.lo[a], r.lo[a]);
+    node.hi[a] = std::max(l.hi[a], r.hi[a]);
+  }
   nodes_[static_cast<size_t>(self)] = node;
   return self;
+}
+
+void PointIndex::setLive(const std::vector<char>& live) {
+  live_ = live;
+  live_.resize(points_.size(), 0);
+  // Children are created after their parent: a reverse sweep sees children first
+  for (size_t n = nodes_.size(); n-- > 0;) {
+    Node& node = nodes_[n];
+    node.live = 0;
+    if (node.left < 0) {
+      for (int i = node.begin; i < node.end; ++i) node.live += live_[static_cast<size_t>(entries_[static_cast<size_t>(i)].id)] != 0;
+    } else {
+      node.live = nodes_[static_cast<size_t>(node.left)].live + nodes_[static_cast<size_t>(node.right)].live;
+    }
+  }
 }
 
 std::vector<int> PointIndex::treeOrder() const {

@@ -31,6 +31,8 @@ class PointIndex {
 
   // Marks `id` as removed (no-op if already removed). O(depth).
   void remove(int id);
+  // Replaces the live set (live[id] != 0: live; missing entries: removed). O(n).
+  void setLive(const std::vector<char>& live);
 
   // The nearest live point with squared distance <= maxDist2, or -1.
   int nearest(const Vec2& q, double maxDist2 = std::numeric_limits<double>::infinity()) const;
@@ -59,7 +61,10 @@ class PointIndex {
     double limit() const { return count < k ? bound : d2[count - 1]; }
   };
 
-  int build(int begin, int end, int parent);
+  struct Cell {
+    double lo[2], hi[2];
+  };
+  int build(int begin, int end, int parent, const Cell& cell);
   void search(int node, const Vec2& q, Best& best) const;
   static double boxDist2(const Node& n, const Vec2& q);
 

@@ -9,7 +9,7 @@
 
 #include "hatch/core/error.h"
 #include "hatch/output/write.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 #include "sample_drawing.h"
 
 namespace hatch {
