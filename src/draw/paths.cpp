@@ -93,6 +93,18 @@ struct Endpoints {
   }
 };
 
+// A chain whose own two ends meet within tol (and that is not a mere dot) is a
+// loop: it is closed exactly, so it may later start at any of its vertices.
+void closeIfLoop(Stroke& s, double tol) {
+  if (s.points.size() < 3) return;
+  const double gap = (s.points.front() - s.points.back()).norm();
+  if (gap == 0 || gap > tol || polylineLength(s.points) <= 4 * tol) return;
+  s.points.push_back(s.points.front());
+  if (!s.widths.empty()) s.widths.push_back(s.widths.front());
+}
+
+bool isClosed(const Stroke& s) { return s.points.size() >= 4 && s.points.front() == s.points.back(); }
+
 // Step 1: chains of strokes whose endpoints meet within `tol` become one stroke.
 // Chains are grown in input order (the first untaken stroke seeds the next chain).
 // Consumes ep.index; sets ep.ofStroke for the merged strokes.
@@ -115,6 +127,7 @@ std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, Endpoints& ep, dou
     const Piece& last = chain.back();
     ep.ofStroke.push_back({2 * first.stroke + (first.reversed ? 1 : 0), 2 * last.stroke + (last.reversed ? 0 : 1)});
     merged.push_back(joinPieces(strokes, chain, layerWidth));
+    closeIfLoop(merged.back(), tol);
   }
   return merged;
 }
@@ -276,6 +289,43 @@ std::vector<Stroke> applyTour(std::vector<Stroke>& strokes, const Tour& tour) {
   return out;
 }
 
+// Step 3c: a closed stroke may start at any of its vertices; start it where the
+// jump in plus the jump out to the next stroke is shortest. Each change lowers the
+// total travel, so a pass never makes the order worse. Returns whether any changed.
+bool rotateLoops(std::vector<Stroke>& strokes) {
+  bool changed = false;
+  Vec2 at = Vec2::Zero();
+  for (size_t k = 0; k < strokes.size(); ++k) {
+    Stroke& s = strokes[k];
+    if (isClosed(s)) {
+      const Vec2* next = k + 1 < strokes.size() ? &strokes[k + 1].points.front() : nullptr;
+      const auto cost = [&](const Vec2& p) { return (p - at).norm() + (next ? (p - *next).norm() : 0.0); };
+      size_t best = 0;
+      double bestCost = cost(s.points[0]);
+      for (size_t r = 1; r + 1 < s.points.size(); ++r) {
+        const double c = cost(s.points[r]);
+        if (c < bestCost - 1e-12) {
+          bestCost = c;
+          best = r;
+        }
+      }
+      if (best > 0) {
+        changed = true;
+        s.points.pop_back();
+        std::rotate(s.points.begin(), s.points.begin() + static_cast<std::ptrdiff_t>(best), s.points.end());
+        s.points.push_back(s.points.front());
+        if (s.widths.size() == s.points.size()) {
+          s.widths.pop_back();
+          std::rotate(s.widths.begin(), s.widths.begin() + static_cast<std::ptrdiff_t>(best), s.widths.end());
+          s.widths.push_back(s.widths.front());
+        }
+      }
+    }
+    at = s.points.back();
+  }
+  return changed;
+}
+
 }  // namespace
 
 PathStats measurePaths(const Layer& layer) {
@@ -320,6 +370,9 @@ void optimizePaths(Layer& layer, const PathParams& params) {
   }
   const Tour tour = orderStrokes(strokes, ep, params.improvePasses);
   layer.strokes = applyTour(strokes, tour);
+  // (a loop's start moves the jump into the loop before it: repeat until settled)
+  for (int pass = 0; pass < 8 && rotateLoops(layer.strokes); ++pass) {
+  }
 }
 
 }  // namespace hatch

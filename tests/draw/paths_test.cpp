@@ -158,6 +158,54 @@ TEST(Paths, MinLengthDropsShortStrokesAfterMerging) {
   for (const Stroke& s : layer.strokes) EXPECT_GE(lengthOf(s), 0.5 - 1e-12);
 }
 
+// A regular polygon with n vertices, open: the last vertex stops short of the first
+// by `gap` along the perimeter's last edge.
+Stroke ring(Vec2 c, double r, int n, double startAngle, double gap) {
+  Stroke s;
+  for (int i = 0; i < n; ++i) {
+    const double a = startAngle + 2 * std::numbers::pi * i / n;
+    s.points.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  const Vec2 first = s.points.front(), last = s.points.back();
+  s.points.push_back(first + (last - first).normalized() * gap);
+  return s;
+}
+
+TEST(Paths, LoopsAreClosedAndStartWhereThePenArrives) {
+  std::mt19937 rng(9u);
+  std::uniform_real_distribution<double> u(10.0, 190.0), angle(0.0, 6.28);
+  Layer layer = makeLayer(LayerRole::Outline, 0.5);
+  for (int i = 0; i < 60; ++i) layer.strokes.push_back(ring(Vec2(u(rng), u(rng)), 3.0, 48, angle(rng), 0.01));
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 a(u(rng), u(rng));
+    layer.strokes.push_back(line(a, a + Vec2(4, 1)));
+  }
+  const PathStats before = measurePaths(layer);
+  PathParams params;
+  params.mergeTolerance = 0.05;
+  optimizePaths(layer, params);
+  const PathStats after = measurePaths(layer);
+  ASSERT_EQ(after.strokes, 120u);
+  // Each ring closed exactly: its 0.01 gap became ink
+  EXPECT_NEAR(after.ink, before.ink + 60 * 0.01, 1e-9);
+  int closed = 0;
+  Vec2 at = Vec2::Zero();
+  for (size_t k = 0; k < layer.strokes.size(); ++k) {
+    const Stroke& s = layer.strokes[k];
+    if (s.points.front() == s.points.back()) {
+      ++closed;
+      // No other vertex gives a shorter jump in plus jump out
+      const Vec2* next = k + 1 < layer.strokes.size() ? &layer.strokes[k + 1].points.front() : nullptr;
+      const auto cost = [&](const Vec2& p) { return (p - at).norm() + (next ? (p - *next).norm() : 0.0); };
+      for (const Vec2& p : s.points) EXPECT_GE(cost(p), cost(s.points.front()) - 1e-9) << "loop " << k;
+    }
+    at = s.points.back();
+  }
+  EXPECT_EQ(closed, 60);
+  std::printf("[ paths ] 60 rings + 60 lines: travel %.1f -> %.1f\n", before.travel, after.travel);
+  EXPECT_LT(after.travel, 0.15 * before.travel);
+}
+
 TEST(Paths, ShuffledGridTravelDropsToNearLowerBound) {
   Layer layer = shuffledGrid(100, 100, 7u);
   const PathStats before = measurePaths(layer);

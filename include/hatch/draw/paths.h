@@ -27,10 +27,14 @@ PathStats measurePaths(const Layer& layer);
 //     is joined to it (reversed when needed), repeatedly, so pieces of one polyline
 //     rejoin; exactly coincident joint points are stored once. If any piece of a
 //     chain has per-point widths, the merged stroke has widths for every point
-//     (pieces without widths get the layer width).
+//     (pieces without widths get the layer width). A gap within tolerance is
+//     bridged by a straight segment (ink grows by at most mergeTolerance per joint);
+//     a chain whose own ends meet within tolerance is closed exactly (a loop).
 //  2. drop: strokes with fewer than two points or shorter than minLength go.
 //  3. order (if params.order): greedy nearest endpoint from (0,0), strokes reversed
-//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal).
+//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal),
+//     then each closed stroke (first point == last) is rotated to start at the vertex
+//     that makes the jumps into and out of it shortest.
 // Deterministic: the result depends only on the input strokes and params.
 void optimizePaths(Layer& layer, const PathParams& params);
 
