@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -98,7 +99,9 @@ struct ScreenScene {
 ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   const int nv = static_cast<int>(soup.positions.size());
   const int nt = static_cast<int>(soup.triangles.size());
+  const bool clip = !cam.orthographic;
   std::vector<Vec3> camPos(nv);
+  std::vector<char> inFront(nv);
   ScreenScene s;
   s.vertices.resize(nv);
   const Projector proj{cam, ppu};
@@ -108,24 +111,34 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   for (int v = 0; v < nv; ++v) {
     camPos[v] = r * soup.positions[v] + tr;
     s.vertices[v] = proj(camPos[v]);
+    inFront[v] = !clip || -camPos[v].z() >= cam.nearPlane;
   }
-  const bool clip = !cam.orthographic;
+  // Per triangle: 0 behind the near plane, 1 wholly in front, 2 crossing, 3 bad index.
+  std::vector<char> state(nt);
+#pragma omp parallel for schedule(static)
   for (int t = 0; t < nt; ++t) {
     const Tri& f = soup.triangles[t];
-    int inFront = 0;
-    for (int k : f) {
-      if (k < 0 || k >= nv) throw Error(Error::Kind::Input, "", "triangle index out of range");
-      inFront += !clip || -camPos[k].z() >= cam.nearPlane;
+    if (f[0] < 0 || f[1] < 0 || f[2] < 0 || f[0] >= nv || f[1] >= nv || f[2] >= nv) {
+      state[t] = 3;
+      continue;
     }
-    if (inFront == 3) {
+    const int n = inFront[f[0]] + inFront[f[1]] + inFront[f[2]];
+    state[t] = n == 3 ? 1 : n > 0 ? 2 : 0;
+  }
+  s.direct.reserve(nt);
+  for (int t = 0; t < nt; ++t) {
+    if (state[t] == 1) {
       s.direct.push_back(t);
-    } else if (inFront > 0) {
+    } else if (state[t] == 2) {
+      const Tri& f = soup.triangles[t];
       std::vector<std::array<Vec3, 3>> parts;
       clipNear({camPos[f[0]], camPos[f[1]], camPos[f[2]]}, cam.nearPlane, parts);
       for (const auto& p : parts) {
         s.pieces.push_back({proj(p[0]), proj(p[1]), proj(p[2])});
         s.pieceTri.push_back(t);
       }
+    } else if (state[t] == 3) {
+      throw Error(Error::Kind::Input, "", "triangle " + std::to_string(t) + " has a vertex index out of range");
     }
   }
   return s;

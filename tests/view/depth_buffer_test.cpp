@@ -6,6 +6,8 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cstdio>
+#include <ctime>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -278,10 +280,12 @@ TEST(DepthBuffer, MillionTrianglesAt2000Pixels) {
     }
   Camera cam = makeCamera(s, test::viewParams(20, 40, false), 1000, 1000);
   auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t c0 = std::clock();
   DepthBuffer d(s, cam, 2.0);
+  const double cpu = double(std::clock() - c0) / CLOCKS_PER_SEC;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RecordProperty("seconds", std::to_string(seconds));
-  std::printf("[ measured ] 1.0M triangles, 2000x2000 px: %.3f s\n", seconds);
+  std::printf("[ measured ] 1.0M triangles, 2000x2000 px: %.3f s wall, %.3f s cpu (all threads)\n", seconds, cpu);
   EXPECT_EQ(d.cols(), 2000);
   EXPECT_GT(coveredPixels(d), 500000);
   EXPECT_LT(seconds, 3.0);  // shared machine; typically well under 1 s
