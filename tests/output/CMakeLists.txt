@@ -1,1 +1,1 @@
-hatch_test(output_test SOURCES svg_test.cpp cairo_test.cpp atomic_test.cpp LIBS hatch_output)
+hatch_test(output_test SOURCES svg_test.cpp cairo_test.cpp atomic_test.cpp suite_test.cpp LIBS hatch_output hatch_view)
