@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include <Eigen/Geometry>
 
@@ -90,6 +91,7 @@ struct Sampler {
   bool visible(const Vec3& p, const Edge& e, double tol) const {
     const Vec3 q = cam.toDrawing(p);
     if (!cam.orthographic && !(q.z() >= cam.nearPlane)) return false;
+    if (!(q.x() >= 0 && q.x() <= cam.width && q.y() >= 0 && q.y() <= cam.height)) return false;  // off the page
     const double ppu = depth.pixelsPerUnit();
     const double fi = std::floor(q.x() * ppu - 0.5), fj = std::floor(q.y() * ppu - 0.5);
     if (!std::isfinite(fi) || !std::isfinite(fj)) return false;
@@ -167,42 +169,67 @@ void Sampler::sample(const Edge& e, std::vector<Piece>& out) const {
   if (prev) emit(runStart, param(n), runFromVertex, t1 == 1.0);
 }
 
-// Chains pieces through vertices where exactly two piece ends meet.
-std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces, int vertexCount) {
+// Pairs the piece ends meeting at mesh vertices: end e = 2 * piece + side (side 0 at
+// p0 / from, 1 at p1 / to). Two ends at a vertex always join; where three or more meet,
+// the straightest pairs join (turn under 60 degrees), greedily, the rest stay ends.
+std::vector<int> pairEnds(const std::vector<Piece>& pieces) {
   const int np = static_cast<int>(pieces.size());
-  std::vector<int> degree(vertexCount, 0), slot(static_cast<size_t>(vertexCount) * 2, -1);
-  for (int k = 0; k < np; ++k)
-    for (int v : {pieces[k].from, pieces[k].to})
-      if (v >= 0 && degree[v]++ < 2) slot[2 * v + degree[v] - 1] = k;
-  auto through = [&](int v, int k) {  // the other piece at a degree-2 vertex, or -1
-    if (v < 0 || degree[v] != 2) return -1;
-    return slot[2 * v] == k ? slot[2 * v + 1] : slot[2 * v];
+  std::vector<std::pair<int, int>> at;  // (vertex, end)
+  for (int k = 0; k < np; ++k) {
+    if (pieces[k].from >= 0) at.push_back({pieces[k].from, 2 * k});
+    if (pieces[k].to >= 0) at.push_back({pieces[k].to, 2 * k + 1});
+  }
+  std::sort(at.begin(), at.end());
+  auto away = [&](int e) {  // unit direction leaving the vertex along the piece
+    const Piece& p = pieces[e / 2];
+    const Vec2 d = e % 2 == 0 ? Vec2(p.p1 - p.p0) : Vec2(p.p0 - p.p1);
+    return Vec2(d.normalized());
   };
+  std::vector<int> partner(2 * static_cast<size_t>(np), -1);
+  for (size_t i = 0; i < at.size();) {
+    size_t j = i;
+    while (j < at.size() && at[j].first == at[i].first) ++j;
+    if (j - i == 2) {
+      partner[at[i].second] = at[i + 1].second;
+      partner[at[i + 1].second] = at[i].second;
+    } else if (j - i > 2) {
+      std::vector<std::tuple<double, int, int>> pairs;
+      for (size_t a = i; a < j; ++a)
+        for (size_t b = a + 1; b < j; ++b) pairs.emplace_back(away(at[a].second).dot(away(at[b].second)), at[a].second, at[b].second);
+      std::sort(pairs.begin(), pairs.end());
+      for (const auto& [dot, ea, eb] : pairs)
+        if (dot < -0.5 && partner[ea] < 0 && partner[eb] < 0) {
+          partner[ea] = eb;
+          partner[eb] = ea;
+        }
+    }
+    i = j;
+  }
+  return partner;
+}
+
+// Chains pieces into polylines through paired ends: open chains first (from an
+// unpaired end), then the closed loops.
+std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces) {
+  const int np = static_cast<int>(pieces.size());
+  const std::vector<int> partner = pairEnds(pieces);
   std::vector<char> used(np, 0);
   std::vector<Stroke> strokes;
-  auto walk = [&](int k, bool forward) {
+  auto walk = [&](int entry) {  // entry: the end through which the chain enters its first piece
     Stroke s;
-    s.points.push_back(forward ? pieces[k].p0 : pieces[k].p1);
-    while (k >= 0 && !used[k]) {
+    s.points.push_back(entry % 2 == 0 ? pieces[entry / 2].p0 : pieces[entry / 2].p1);
+    while (entry >= 0 && !used[entry / 2]) {
+      const int k = entry / 2;
       used[k] = 1;
-      const Piece& p = pieces[k];
-      s.points.push_back(forward ? p.p1 : p.p0);
-      const int v = forward ? p.to : p.from;
-      const int next = through(v, k);
-      if (next < 0 || next == k) break;
-      forward = pieces[next].from == v;
-      k = next;
+      s.points.push_back(entry % 2 == 0 ? pieces[k].p1 : pieces[k].p0);
+      entry = partner[entry ^ 1];  // leave through the other end, enter the partner piece
     }
     strokes.push_back(std::move(s));
   };
-  // Open chains start at an end that does not continue; then the closed loops.
-  for (int k = 0; k < np; ++k) {
-    if (used[k]) continue;
-    if (through(pieces[k].from, k) < 0) walk(k, true);
-    else if (through(pieces[k].to, k) < 0) walk(k, false);
-  }
+  for (int e = 0; e < 2 * np; ++e)
+    if (!used[e / 2] && partner[e] < 0) walk(e);
   for (int k = 0; k < np; ++k)
-    if (!used[k]) walk(k, true);
+    if (!used[k]) walk(2 * k);
   return strokes;
 }
 
@@ -233,7 +260,7 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   for (const auto& v : perEdge) pieces.insert(pieces.end(), v.begin(), v.end());
 
   // Chain pieces into long strokes
-  layer.strokes = chainPieces(pieces, static_cast<int>(m.positions.size()));
+  layer.strokes = chainPieces(pieces);
   return layer;
 }
 

@@ -169,6 +169,9 @@ TEST(Outline, CubeCreases) {
   const double hexagon = len2(1, 3) + len2(3, 2) + len2(2, 6) + len2(6, 4) + len2(4, 5) + len2(5, 1);
   const double spokes = len2(7, 3) + len2(7, 6) + len2(7, 5);
   EXPECT_NEAR(inkLength(plain.layer), hexagon, 1e-3 * hexagon);
+  ASSERT_EQ(plain.layer.strokes.size(), 1u);  // chained through every corner, closed
+  EXPECT_EQ(plain.layer.strokes[0].points.size(), 7u);
+  EXPECT_LT((plain.layer.strokes[0].points.front() - plain.layer.strokes[0].points.back()).norm(), 1e-9);
   // The three hidden back edges may show up to 1.5 pixels where they leave the
   // silhouette (the documented footprint of the visibility test): 3 x 1.5 px at 2 px/unit.
   EXPECT_GT(inkLength(creased.layer), hexagon + spokes - 1e-3 * hexagon);
@@ -246,6 +249,27 @@ TEST(Outline, PiecesAreChainedIntoLongStrokes) {
   for (const Stroke& st : r.layer.strokes) segments += st.points.size() - 1;
   EXPECT_GT(segments, 100u);
   EXPECT_LT(r.layer.strokes.size() * 8, segments);
+}
+
+// An eye inside the torus hole: edges behind the eye are dropped, edges crossing the
+// near plane or the page border are cut there; what is drawn lies on the page, over the model.
+TEST(Outline, EyeInsideTheModelIsClippedToNearPlaneAndPage) {
+  TriangleSoup s = test::torus(1.0, 0.35, 64, 32);
+  CameraParams p;
+  p.eye = Vec3(0, 0.05, 0);
+  p.target = Vec3(1, 0, 0.2);
+  p.fovDeg = 90;
+  Rendered r = render(s, p, 120, 90, 2.0);
+  ASSERT_FALSE(r.layer.strokes.empty());
+  for (const Vec2& q : samples(r.layer, 0.5)) {
+    ASSERT_TRUE(q.x() >= 0 && q.x() <= 120 && q.y() >= 0 && q.y() <= 90) << q.transpose();
+    bool near = false;
+    const int i0 = static_cast<int>(std::floor(q.x() * 2)), j0 = static_cast<int>(std::floor(q.y() * 2));
+    for (int j = j0 - 1; j <= j0 + 1; ++j)
+      for (int i = i0 - 1; i <= i0 + 1; ++i)
+        near |= i >= 0 && j >= 0 && i < r.depth.cols() && j < r.depth.rows() && r.depth.pixelTriangle(i, j) >= 0;
+    EXPECT_TRUE(near) << q.transpose();
+  }
 }
 
 TEST(Outline, EmptyAndBadParams) {

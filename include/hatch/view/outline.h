@@ -20,9 +20,11 @@
 // is visible when one of the (up to) 2x2 depth-buffer pixels around its projection is
 // background, belongs to a triangle incident to the edge, or is not nearer than the
 // sample minus the tolerance (depthTolerance plus a slope allowance of 1.5 pixels of
-// the edge's own depth change, capped at 2% of the diagonal). Visibility changes are
-// located by bisection. Visible pieces are chained into polylines through welded
-// vertices where exactly two pieces meet.
+// the edge's own depth change, capped at 2% of the diagonal); samples off the page or
+// (perspective) nearer than the near plane are not visible, so the layer is clipped to
+// the page. Visibility changes are located by bisection. Visible pieces are chained into polylines through welded
+// vertices: where two pieces meet they always join; where three or more meet, the
+// straightest pairs join (turning by less than 60 degrees).
 // Output: drawing coordinates; empty soup -> empty layer. Deterministic for any
 // thread count.
 
