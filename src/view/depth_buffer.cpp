@@ -144,6 +144,46 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   return s;
 }
 
+// Items overlapping each kTile x kTile tile, in item order (counting sort).
+struct TileBins {
+  int tilesX = 0, tilesY = 0;
+  std::vector<int> start;    // per tile, offsets into entries (tiles + 1 values)
+  std::vector<int> entries;  // item indices
+};
+
+template <class ItemFn>
+TileBins binItems(int nItems, const ItemFn& item, int cols, int rows) {
+  TileBins bins;
+  const int tx = bins.tilesX = (cols + kTile - 1) / kTile;
+  const int ty = bins.tilesY = (rows + kTile - 1) / kTile;
+  std::vector<std::array<int, 4>> box(nItems);  // tile range x0, y0, x1, y1 (inclusive)
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nItems; ++k) {
+    const ScreenTri t = item(k);
+    auto tileOf = [](double v, int n) {
+      return static_cast<int>(std::clamp(std::floor((v - 0.5) / kTile), -1.0, double(n)));
+    };
+    const double minX = std::min({t[0].x, t[1].x, t[2].x}), maxX = std::max({t[0].x, t[1].x, t[2].x});
+    const double minY = std::min({t[0].y, t[1].y, t[2].y}), maxY = std::max({t[0].y, t[1].y, t[2].y});
+    box[k] = {std::max(0, tileOf(minX, tx)), std::max(0, tileOf(minY, ty)), std::min(tx - 1, tileOf(maxX, tx)),
+              std::min(ty - 1, tileOf(maxY, ty))};
+    if (!std::isfinite(minX + maxX + minY + maxY)) box[k] = {1, 1, 0, 0};
+  }
+  std::vector<size_t> count(static_cast<size_t>(tx) * ty + 1, 0);
+  for (const auto& b : box)
+    for (int y = b[1]; y <= b[3]; ++y)
+      for (int x = b[0]; x <= b[2]; ++x) ++count[static_cast<size_t>(y) * tx + x + 1];
+  for (size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
+  if (count.back() > (size_t(1) << 30)) throw Error(Error::Kind::Runtime, "", "depth buffer: too many triangle-tile overlaps");
+  bins.start.assign(count.begin(), count.end());
+  bins.entries.resize(count.back());
+  std::vector<int> fill(bins.start.begin(), bins.start.end() - 1);
+  for (int k = 0; k < nItems; ++k)
+    for (int y = box[k][1]; y <= box[k][3]; ++y)
+      for (int x = box[k][0]; x <= box[k][2]; ++x) bins.entries[fill[static_cast<size_t>(y) * tx + x]++] = k;
+  return bins;
+}
+
 }  // namespace
 
 DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double pixelsPerUnit)
@@ -167,34 +207,12 @@ DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double 
   };
   auto itemTri = [&](int k) { return k < nDirect ? scene.direct[k] : scene.pieceTri[k - nDirect]; };
 
-  // Bin items into tiles (counting sort; items stay in order inside a tile).
-  const int tilesX = (cols_ + kTile - 1) / kTile, tilesY = (rows_ + kTile - 1) / kTile;
-  std::vector<std::array<int, 4>> box(nItems);  // tile range tx0, ty0, tx1, ty1 (inclusive)
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < nItems; ++k) {
-    const ScreenTri t = item(k);
-    auto tileOf = [](double v, int n) {
-      return static_cast<int>(std::clamp(std::floor((v - 0.5) / kTile), -1.0, double(n)));
-    };
-    const double minX = std::min({t[0].x, t[1].x, t[2].x}), maxX = std::max({t[0].x, t[1].x, t[2].x});
-    const double minY = std::min({t[0].y, t[1].y, t[2].y}), maxY = std::max({t[0].y, t[1].y, t[2].y});
-    box[k] = {std::max(0, tileOf(minX, tilesX)), std::max(0, tileOf(minY, tilesY)),
-              std::min(tilesX - 1, tileOf(maxX, tilesX)), std::min(tilesY - 1, tileOf(maxY, tilesY))};
-    if (!std::isfinite(minX + maxX + minY + maxY)) box[k] = {1, 1, 0, 0};
-  }
-  std::vector<int> start(static_cast<size_t>(tilesX) * tilesY + 1, 0);
-  for (const auto& b : box)
-    for (int ty = b[1]; ty <= b[3]; ++ty)
-      for (int tx = b[0]; tx <= b[2]; ++tx) ++start[static_cast<size_t>(ty) * tilesX + tx + 1];
-  for (size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-  std::vector<int> entries(start.back()), fill(start.begin(), start.end() - 1);
-  for (int k = 0; k < nItems; ++k)
-    for (int ty = box[k][1]; ty <= box[k][3]; ++ty)
-      for (int tx = box[k][0]; tx <= box[k][2]; ++tx) entries[fill[static_cast<size_t>(ty) * tilesX + tx]++] = k;
-
-  // Rasterize tiles; each iteration writes only its own tile's pixels.
+  // Bin items into tiles, then rasterize tiles; each iteration writes only its own tile's pixels.
+  const TileBins bins = binItems(nItems, item, cols_, rows_);
+  const int tilesX = bins.tilesX, nTiles = bins.tilesX * bins.tilesY;
+  const std::vector<int>& start = bins.start;
+  const std::vector<int>& entries = bins.entries;
   const bool perspective = !camera.orthographic;
-  const int nTiles = tilesX * tilesY;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int tile = 0; tile < nTiles; ++tile) {
     const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
