@@ -43,12 +43,19 @@ std::vector<char> usableTriangles(const TriangleSoup& mesh) {
   // Repeats: bucket by the smallest vertex, sort each bucket by (triple, index).
   std::vector<int> order;
   auto key = [&](int t) { return usable[t] ? sorted[t][0] : 0; };
-  std::vector<int> start = bucketSort(nt, std::max(nv, 1), key, order);
-  for (int v = 0; v < std::max(nv, 1); ++v) {
+  const int buckets = std::max(nv, 1);
+  std::vector<int> start = bucketSort(nt, buckets, key, order);
+  // Each bucket touches only its own triangles.
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int v = 0; v < buckets; ++v) {
     auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];
     std::sort(lo, hi, [&](int x, int y) { return std::tie(sorted[x], x) < std::tie(sorted[y], y); });
-    for (auto it = lo; it != hi; ++it)
-      if (it != lo && usable[*it] && usable[*(it - 1)] && sorted[*it] == sorted[*(it - 1)]) usable[*it] = 0;
+    int kept = -1;  // last usable triangle of the bucket
+    for (auto it = lo; it != hi; ++it) {
+      if (!usable[*it]) continue;
+      if (kept >= 0 && sorted[*it] == sorted[kept]) usable[*it] = 0;
+      else kept = *it;
+    }
   }
   return usable;
 }
@@ -67,11 +74,14 @@ EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable) 
   std::vector<int> order;
   auto key = [&](int s) { return std::min(all[s].from, all[s].to); };
   std::vector<int> start = bucketSort(static_cast<int>(all.size()), nv, key, order);
+  auto other = [&](int s) { return std::max(all[s].from, all[s].to); };
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int v = 0; v < nv; ++v)
+    std::sort(order.begin() + start[v], order.begin() + start[v + 1],
+              [&](int x, int y) { return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri); });
   map.sides.reserve(all.size());
   for (int v = 0; v < nv; ++v) {
     auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];
-    auto other = [&](int s) { return std::max(all[s].from, all[s].to); };
-    std::sort(lo, hi, [&](int x, int y) { return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri); });
     for (auto it = lo; it != hi; ++it) {
       const int b = other(*it);
       if (map.edges.empty() || map.edges.back().a != v || map.edges.back().b != b)

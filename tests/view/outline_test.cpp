@@ -152,6 +152,17 @@ TEST(Outline, FlatPatchBoundary) {
   EXPECT_EQ(r.layer.strokes.size(), 1u);
 }
 
+// Repeated triangles (same vertices, any winding, after welding) count once: a patch
+// stored three times, once reversed, still shows only its boundary.
+TEST(Outline, RepeatedTrianglesCountOnce) {
+  TriangleSoup one = test::flatPatch(8);
+  TriangleSoup thrice = test::merge(test::merge(one, test::reversed(one)), one);
+  const CameraParams p = test::viewParams(20, 30, false);
+  Rendered a = render(one, p, 100, 100), b = render(thrice, p, 100, 100);
+  EXPECT_GT(inkLength(a.layer), 100.0);
+  EXPECT_NEAR(inkLength(b.layer), inkLength(a.layer), 1e-6 * inkLength(a.layer));
+}
+
 // Creases: a cube seen from a corner shows its hexagonal silhouette, plus the three
 // edges at the front corner when creases are on.
 TEST(Outline, CubeCreases) {
