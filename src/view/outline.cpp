@@ -251,11 +251,13 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   // Visible pieces of the picked edges (each edge writes its own slot)
   const double tol = params.depthTolerance > 0 ? params.depthTolerance : 1e-3 * diag;
   const Sampler sampler{m, map, camera, depth, tol, 0.02 * diag, params.sampleStep};
-  const int ne = static_cast<int>(map.edges.size());
-  std::vector<std::vector<Piece>> perEdge(ne);
+  std::vector<int> picked;
+  for (size_t k = 0; k < pick.size(); ++k)
+    if (pick[k]) picked.push_back(static_cast<int>(k));
+  const int np = static_cast<int>(picked.size());
+  std::vector<std::vector<Piece>> perEdge(np);
 #pragma omp parallel for schedule(dynamic, 64)
-  for (int k = 0; k < ne; ++k)
-    if (pick[k]) sampler.sample(map.edges[k], perEdge[k]);
+  for (int k = 0; k < np; ++k) sampler.sample(map.edges[picked[k]], perEdge[k]);
   std::vector<Piece> pieces;
   for (const auto& v : perEdge) pieces.insert(pieces.end(), v.begin(), v.end());
 

@@ -110,6 +110,23 @@ TEST(Camera, SuiteModelsFitThePage) {
     }
 }
 
+// An explicit target is drawn at the page centre, and the whole model still fits.
+TEST(Camera, TargetIsAtThePageCentre) {
+  TriangleSoup s = test::torus();
+  for (bool ortho : {false, true}) {
+    CameraParams p = test::viewParams(40, 25, ortho);
+    p.target = Vec3(0.8, 0.1, -0.3);
+    Camera cam = makeCamera(s, p, 200, 150);
+    Vec3 t = cam.toDrawing(*p.target);
+    EXPECT_NEAR(t.x(), 100, 1e-9);
+    EXPECT_NEAR(t.y(), 75, 1e-9);
+    for (const Vec3& v : s.positions) {
+      Vec3 q = cam.toDrawing(v);
+      EXPECT_TRUE(q.x() >= 7.5 && q.x() <= 192.5 && q.y() >= 7.5 && q.y() <= 142.5) << q.transpose();
+    }
+  }
+}
+
 void expectSameMatrices(const Camera& a, const Camera& b, double tol) {
   EXPECT_LT((a.view - b.view).cwiseAbs().maxCoeff(), tol);
   EXPECT_LT((a.projection - b.projection).cwiseAbs().maxCoeff(), tol);
