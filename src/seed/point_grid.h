@@ -57,6 +57,28 @@ class PointGrid {
   const std::vector<int>& order() const { return order_; }
   double cell() const { return cell_; }
 
+  // Calls f(j) for every point j in the 2 x 2 x 2 cells nearest q: they hold every
+  // point within cell / 2 of q.
+  template <class F>
+  void forEachInOctant(const Vec3& q, F&& f) const {
+    std::int64_t base[3];
+    for (int a = 0; a < 3; ++a) {
+      const double u = (q[a] - origin_[a]) / cell_;
+      const double c = std::floor(u);
+      base[a] = c < 0.0 ? -2 : (c >= double(kMaxCoord) ? kMaxCoord + 1 : static_cast<std::int64_t>(c));
+      if (u - c < 0.5) --base[a];
+    }
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const std::int64_t x = base[0] + dx, y = base[1] + dy, z = base[2] + dz;
+          if (x < 0 || y < 0 || z < 0 || x >= kMaxCoord || y >= kMaxCoord || z >= kMaxCoord) continue;
+          const int c = findCell(mortonKey(x, y, z));
+          if (c < 0) continue;
+          for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i) f(order_[i]);
+        }
+  }
+
   // Calls f(j) for every point j in the (2k+1)^3 cells around q's cell (k >= 1 covers
   // every point within k x cell of q). Visits cells, and points within a cell, in a
   // fixed order.

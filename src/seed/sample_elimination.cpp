@@ -2,12 +2,11 @@
 // Disk Sample Sets", Computer Graphics Forum 34(2), 2015: section 3 (weights,
 // eq. 1, alpha = 8, neighbourhood 2 r_max).
 //
-// Yuksel's weight limiting (section 3.2: d^ = max(d, 2 r_min)) is left out on
-// purpose: it assumes candidates of uniform density, and ours (Loop vertices) follow
-// the input's triangle density. With it, close pairs in dense regions weigh no more
-// than ordinary neighbours and survive: on unevenSphere() the min/mean
-// nearest-neighbour ratio fell to 0.17 and the density ratio of the halves rose to
-// 1.5 (0.75 and 1.17 without).
+// Yuksel's weight limiting (section 3.2: d^ = max(d, 2 r_min)) is left out: it is
+// meant for dense random input, while here the input is a dart-throwing set only a
+// few percent larger than the target (poissonDiskSample). Measured when the input
+// was the Loop vertices of unevenSphere(): with limiting, close pairs survived
+// (min/mean nearest-neighbour distance 0.17, 0.75 without).
 
 #include <algorithm>
 #include <cmath>

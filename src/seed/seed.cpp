@@ -1,6 +1,7 @@
 // Particle seeding, paper section 4 "Initialization": Loop-refine the input (the
-// base mesh), take the refined vertices as particles (SeedingMode::Loop), or thin
-// them to an even Poisson-disk set (SeedingMode::Uniform, the default here).
+// base mesh) and take the refined vertices as particles (SeedingMode::Loop), or
+// sample the surface evenly and thin to a Poisson-disk set (SeedingMode::Uniform,
+// the default here).
 
 #include <algorithm>
 #include <cmath>
@@ -24,13 +25,6 @@ double soupArea(const TriangleSoup& soup) {
   for (const Tri& f : soup.triangles)
     a += 0.5 * (soup.positions[f[1]] - soup.positions[f[0]]).cross(soup.positions[f[2]] - soup.positions[f[0]]).norm();
   return a;
-}
-
-double longestEdge(const RefinedMesh& m) {
-  double e2 = 0.0;
-  for (const Tri& f : m.triangles)
-    for (int k = 0; k < 3; ++k) e2 = std::max(e2, (m.positions[f[k]] - m.positions[f[(k + 1) % 3]]).squaredNorm());
-  return std::sqrt(e2);
 }
 
 // Closest input-surface point of every refined vertex, queried in Morton order
@@ -58,10 +52,9 @@ std::vector<double> vertexAreas(const std::vector<Tri>& triangles, const std::ve
   return area;
 }
 
-ParticleSet makeParticles(const std::vector<SurfacePoint>& proj, const std::vector<int>& ids,
-                          const std::vector<double>& area, const TriangleIndex& surface, double totalArea) {
+// n particles at rest: velocity zero, density rho0, pressure zero; the rest to fill.
+ParticleSet emptyParticles(size_t n) {
   ParticleSet ps;
-  const size_t n = ids.size();
   ps.position.resize(n);
   ps.triangle.resize(n);
   ps.normal.resize(n);
@@ -69,14 +62,6 @@ ParticleSet makeParticles(const std::vector<SurfacePoint>& proj, const std::vect
   ps.velocity.assign(n, Vec3::Zero());
   ps.density.assign(n, kRho0);
   ps.pressure.assign(n, 0.0);
-  for (size_t k = 0; k < n; ++k) {
-    const SurfacePoint& sp = proj[ids[k]];
-    ps.position[k] = sp.position;
-    ps.triangle[k] = sp.triangle;
-    ps.normal[k] = surface.normal(sp.triangle);
-    ps.mass[k] = kRho0 * area[k];
-  }
-  ps.spacing = n > 0 ? std::sqrt(totalArea / double(n)) : 0.0;
   return ps;
 }
 
@@ -87,53 +72,66 @@ double poissonSpacing(double totalArea, int particles) {
   return 2.0 * std::sqrt(totalArea / (2.0 * std::sqrt(3.0) * particles));
 }
 
-int chooseLoopLevel(const RefinedMesh& control, double totalArea, const SeedParams& params) {
+int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params) {
   if (params.levels >= 0) return params.levels;
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
-  auto fits = [&](int l) { return loopVertexCount(control, l) <= kMaxRefinedVertices; };
-  const bool uniform = params.mode == SeedingMode::Uniform;
-  // Smallest level with enough vertices (Loop: the target; Uniform: the oversampled target).
-  const double need = uniform ? kUniformMinOversample * params.particles : double(params.particles);
+  // The smallest level with at least `particles` vertices, within the vertex cap.
   int level = 0;
-  while (double(loopVertexCount(control, level)) < need && fits(level + 1)) ++level;
-  if (!uniform) return level;
-  // Uniform: refine further until the longest edge (estimated as the control mesh's
-  // longest / 2^level) is no longer than the Poisson spacing, within the caps.
-  const double spacing = poissonSpacing(totalArea, params.particles);
-  const double edge0 = longestEdge(control);
-  const double maxVerts = std::min(double(kMaxRefinedVertices), kUniformMaxOversample * params.particles);
-  while (edge0 / std::ldexp(1.0, level) > spacing && double(loopVertexCount(control, level + 1)) <= maxVerts) ++level;
+  while (loopVertexCount(control, level) < params.particles && loopVertexCount(control, level + 1) <= kMaxRefinedVertices)
+    ++level;
   return level;
 }
+
+namespace {
+
+// SeedingMode::Loop, the paper: every Loop-refined vertex, projected onto the input.
+ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
+                     double totalArea) {
+  const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
+  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
+  const RefinedMesh refined = detail::loopRefineControl(control, chooseLoopLevel(control, params));
+  const std::vector<SurfacePoint> proj = projectOntoSurface(refined.positions, surface);
+  const std::vector<double> area = vertexAreas(refined.triangles, proj);
+  ParticleSet ps = emptyParticles(proj.size());
+  for (size_t i = 0; i < proj.size(); ++i) {
+    ps.position[i] = proj[i].position;
+    ps.triangle[i] = proj[i].triangle;
+    ps.normal[i] = surface.normal(proj[i].triangle);
+    ps.mass[i] = kRho0 * area[i];
+  }
+  ps.spacing = std::sqrt(totalArea / double(ps.size()));
+  return ps;
+}
+
+// SeedingMode::Uniform: even candidates on the input triangles, thinned to a
+// Poisson-disk set of exactly `particles`; each particle's area is A / N.
+ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
+                        double totalArea) {
+  if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
+  const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
+  const detail::AreaSamples cand = detail::sampleByArea(soup, count, params.seed);
+  const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, totalArea, params.seed);
+  ParticleSet ps = emptyParticles(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) {
+    ps.position[k] = cand.position[ids[k]];
+    ps.triangle[k] = cand.triangle[ids[k]];
+    ps.normal[k] = surface.normal(ps.triangle[k]);
+    ps.mass[k] = kRho0 * totalArea / double(ids.size());
+  }
+  ps.spacing = std::sqrt(totalArea / double(ps.size()));
+  return ps;
+}
+
+}  // namespace
 
 ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params) {
   if (soup.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no faces");
   if (surface.size() != soup.triangles.size())
     throw Error(Error::Kind::Usage, "", "seeding: the TriangleIndex was not built from this mesh");
   const double totalArea = soupArea(soup);
-  const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
-  if (control.triangles.empty() || !(totalArea > 0.0))
-    throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
-  // Refine, then project every refined vertex back onto the input (Loop moves them off it).
-  const RefinedMesh refined = detail::loopRefineControl(control, chooseLoopLevel(control, totalArea, params));
-  const std::vector<SurfacePoint> proj = projectOntoSurface(refined.positions, surface);
-  const std::vector<double> area = vertexAreas(refined.triangles, proj);
-  std::vector<int> ids;
-  if (params.mode == SeedingMode::Loop) {
-    ids.resize(proj.size());
-    for (size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<int>(i);
-    return makeParticles(proj, ids, area, surface, totalArea);
-  }
-  // Uniform: Poisson-disk thinning, then each kept particle gets the area of the
-  // candidates nearest to it (a discrete Voronoi cell).
-  std::vector<Vec3> candidates(proj.size());
-  for (size_t i = 0; i < proj.size(); ++i) candidates[i] = proj[i].position;
-  const double spacing = poissonSpacing(totalArea, params.particles);
-  ids = detail::eliminateSamples(candidates, params.particles, spacing, params.seed);
-  const std::vector<int> owner = detail::nearestKept(candidates, ids, spacing);
-  std::vector<double> cellArea(ids.size(), 0.0);
-  for (size_t i = 0; i < owner.size(); ++i) cellArea[owner[i]] += area[i];
-  return makeParticles(proj, ids, cellArea, surface, totalArea);
+  if (!(totalArea > 0.0)) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
+  return params.mode == SeedingMode::Loop ? seedLoop(soup, surface, params, totalArea)
+                                          : seedUniform(soup, surface, params, totalArea);
 }
 
 }  // namespace hatch

@@ -19,6 +19,24 @@ RefinedMesh loopRefineControl(const RefinedMesh& control, int levels);
 // target >= points.size().
 std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, double radius, unsigned seed);
 
+// Points sampled on the triangles of a soup, evenly by area.
+struct AreaSamples {
+  std::vector<Vec3> position;  // model coordinates, on triangle[i] (up to rounding)
+  std::vector<int> triangle;   // index into soup.triangles
+};
+
+// `count` independent points uniformly distributed over the total triangle area
+// (a triangle by its share of the area, then a uniform point in it); zero-area
+// triangles get none. Deterministic for (soup, count, seed), any
+// thread count. Empty if count <= 0 or the soup has no area.
+AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed);
+
+// Exactly min(target, points.size()) of `points` (indices, ascending) forming a
+// Poisson-disk set: dart throwing in a seeded order at a radius calibrated (a few
+// passes) to keep about 4% more than `target`, then eliminateSamples down to target.
+// `area` is the sampled surface's area (model units^2).
+std::vector<int> poissonDiskSample(const std::vector<Vec3>& points, int target, double area, unsigned seed);
+
 // For every point, the position in `kept` (indices into points) of the nearest kept
 // point (Euclidean; ties: lowest position). `radius` is the grid cell (about the
 // kept points' spacing). Empty `kept` gives all -1.

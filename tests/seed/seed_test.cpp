@@ -147,7 +147,7 @@ TEST(SeedParticles, EverySuiteMeshBothModes) {
     p.particles = 3000;
     const ParticleSet uniform = seedParticles(m.soup, index, p);
     expectValidParticles(uniform, m.soup, index, m.name + " uniform");
-    EXPECT_NEAR(double(uniform.size()), 3000.0, 300.0) << m.name;
+    EXPECT_EQ(uniform.size(), 3000u) << m.name;
     p.mode = SeedingMode::Loop;
     const ParticleSet loop = seedParticles(m.soup, index, p);
     expectValidParticles(loop, m.soup, index, m.name + " loop");
@@ -157,11 +157,20 @@ TEST(SeedParticles, EverySuiteMeshBothModes) {
 }
 
 // Particles per unit area on the x > 0 and x < 0 halves of a sphere whose x > 0 half
-// has 16x the triangles.
-double halfDensityRatio(const ParticleSet& ps) {
-  long pos = 0, neg = 0;
-  for (const Vec3& p : ps.position) (p.x() > 0 ? pos : neg)++;
-  return double(std::max(pos, neg)) / double(std::max(1L, std::min(pos, neg)));
+// has 16x the triangles (halves by triangle centroid; the coarse half has less area).
+double halfDensityRatio(const ParticleSet& ps, const TriangleSoup& s) {
+  auto side = [&](int t) {
+    const Tri& f = s.triangles[t];
+    return (s.positions[f[0]] + s.positions[f[1]] + s.positions[f[2]]).x() > 0 ? 1 : 0;
+  };
+  double areaOf[2] = {0, 0}, count[2] = {0, 0};
+  for (size_t t = 0; t < s.triangles.size(); ++t) {
+    const Tri& f = s.triangles[t];
+    areaOf[side(int(t))] += 0.5 * (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]).norm();
+  }
+  for (int t : ps.triangle) count[side(t)] += 1;
+  const double d0 = count[0] / areaOf[0], d1 = count[1] / areaOf[1];
+  return std::max(d0, d1) / std::min(d0, d1);
 }
 
 TEST(SeedParticles, UniformDensityIgnoresTheTriangulation) {
@@ -169,11 +178,12 @@ TEST(SeedParticles, UniformDensityIgnoresTheTriangulation) {
   const TriangleIndex index(s);
   SeedParams p;
   p.particles = 4000;
-  const double uniform = halfDensityRatio(seedParticles(s, index, p));
+  const double uniform = halfDensityRatio(seedParticles(s, index, p), s);
   p.mode = SeedingMode::Loop;
-  const double loop = halfDensityRatio(seedParticles(s, index, p));
-  std::printf("[ seed ] uneven sphere, density ratio of the halves: uniform %.3f, loop %.3f\n", uniform, loop);
-  EXPECT_LT(uniform, 1.25);
+  const double loop = halfDensityRatio(seedParticles(s, index, p), s);
+  std::printf("[ seed ] uneven sphere, particles per unit area, ratio of the halves: uniform %.3f, loop %.3f\n",
+              uniform, loop);
+  EXPECT_LT(uniform, 1.05);
   EXPECT_GT(loop, 3.0);
 }
 
@@ -189,11 +199,12 @@ TEST(SeedParticles, PoissonDiskSpacing) {
     for (double d : nn) mean += d / nn.size();
     const double lo = *std::min_element(nn.begin(), nn.end());
     const double target = poissonSpacing(area(m.soup), p.particles);
-    std::printf("[ seed ] %-14s NN distance: min/mean %.3f, mean/target spacing %.3f\n", m.name.c_str(), lo / mean,
-                mean / target);
-    EXPECT_GT(lo / mean, 0.6) << m.name;
-    EXPECT_GT(mean / target, 0.7) << m.name;
-    EXPECT_LT(mean / target, 1.05) << m.name;
+    std::printf("[ seed ] %-14s NN distance: min/mean %.3f, min/d %.3f, mean/d %.3f (d = poissonSpacing)\n",
+                m.name.c_str(), lo / mean, lo / target, mean / target);
+    EXPECT_GT(lo / mean, 0.7) << m.name;
+    EXPECT_GT(lo / target, 0.55) << m.name;
+    EXPECT_GT(mean / target, 0.65) << m.name;
+    EXPECT_LT(mean / target, 1.0) << m.name;
   }
 }
 
@@ -242,14 +253,20 @@ TEST(SeedParticles, LevelChoice) {
   const RefinedMesh control = loopControlMesh(test::icosphere(1), 1e-6);
   SeedParams p;
   p.mode = SeedingMode::Loop;
-  p.particles = 1000;
-  const int l = chooseLoopLevel(control, 4 * M_PI, p);
-  EXPECT_GE(loopVertexCount(control, l), 1000);
-  EXPECT_LT(loopVertexCount(control, l - 1), 1000);
-  p.mode = SeedingMode::Uniform;
-  const int u = chooseLoopLevel(control, 4 * M_PI, p);
-  EXPECT_GE(loopVertexCount(control, u), kUniformMinOversample * 1000);
-  EXPECT_LE(loopVertexCount(control, u), kUniformMaxOversample * 1000);
+  for (int n : {1, 42, 1000, 100000}) {
+    p.particles = n;
+    const int l = chooseLoopLevel(control, p);
+    EXPECT_GE(loopVertexCount(control, l), n);
+    if (l > 0) {
+      EXPECT_LT(loopVertexCount(control, l - 1), n);
+    }
+  }
+  p.particles = 2'000'000'000;  // beyond the cap: the largest level under it
+  const int top = chooseLoopLevel(control, p);
+  EXPECT_LE(loopVertexCount(control, top), kMaxRefinedVertices);
+  EXPECT_GT(loopVertexCount(control, top + 1), kMaxRefinedVertices);
+  p.levels = 3;
+  EXPECT_EQ(chooseLoopLevel(control, p), 3);
 }
 
 // Timings for the report: run with --gtest_also_run_disabled_tests.

@@ -1,7 +1,7 @@
 #pragma once
 // Particle seeding (paper section 4, "Initialization"): Loop subdivision of the
-// input through OpenSubdiv Far, then (by default) thinning to an even,
-// Poisson-disk spacing so the particle density does not follow the input's
+// input through OpenSubdiv Far (the paper), or (by default) an even, Poisson-disk
+// sampling of the surface so the particle density does not follow the input's
 // triangle density.
 
 #include <vector>
@@ -15,22 +15,19 @@ class TriangleIndex;
 
 enum class SeedingMode {
   Loop,     // the paper: every vertex of the Loop-refined mesh is a particle
-  Uniform,  // Loop-refine, then thin to an even Poisson-disk spacing (default)
+  Uniform,  // sample the surface evenly by area, thin to a Poisson-disk set (default)
 };
 
-// Refinement caps: no Loop level is chosen (or accepted when forced) whose refined
-// vertex count would exceed kMaxRefinedVertices (about 1 GB of working memory at the
-// cap). In Uniform mode the level also stops growing once it has more than
-// kUniformMaxOversample x particles candidates (beyond the level that first reaches
-// kUniformMinOversample x particles).
+// No Loop level is chosen (or accepted when forced) whose refined vertex count would
+// exceed kMaxRefinedVertices (about 1 GB of working memory at the cap).
 inline constexpr long kMaxRefinedVertices = 8'000'000;
-inline constexpr double kUniformMinOversample = 3.0;
-inline constexpr double kUniformMaxOversample = 32.0;
+// Uniform mode draws kUniformCandidates x particles candidates before thinning.
+inline constexpr double kUniformCandidates = 3.0;
 
 struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
   int particles = 15000;  // target particle count (the paper's typical count)
-  int levels = -1;        // >= 0 forces this Loop level; < 0 picks it from `particles`
+  int levels = -1;        // Loop mode: >= 0 forces this Loop level; < 0 picks it from `particles`
   double weldTolerance = 1e-6;  // relative to the bounding-box diagonal, for topology only
   unsigned seed = 1;      // for any randomised step; output is a pure function of it
 };
@@ -58,20 +55,27 @@ RefinedMesh loopRefine(const TriangleSoup& soup, int levels, double weldToleranc
 // Vertex count after `levels` Loop steps of a control mesh (exact: V, E, F recurrence).
 long loopVertexCount(const RefinedMesh& control, int levels);
 
-// The Loop level seedParticles uses for these parameters (params.levels if >= 0).
-int chooseLoopLevel(const RefinedMesh& control, double totalArea, const SeedParams& params);
+// The Loop level of Loop mode: params.levels if >= 0, else the smallest level with at
+// least params.particles vertices (the largest under kMaxRefinedVertices if none is).
+// Throws Error(Usage) if particles < 1 with levels < 0.
+int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params);
 
-// Target Poisson-disk spacing of Uniform mode (Yuksel 2015, eq. for 2D r_max):
+// The Poisson-disk spacing scale of N points on area A (Yuksel 2015, 2D r_max):
 // d = 2 r_max = 2 sqrt(A / (2 sqrt(3) N)), the neighbour distance of N points in a
-// hexagonal packing of area A. Model units.
+// hexagonal packing. Uniform mode's particles end up with mean nearest-neighbour
+// distance about 0.71 d and none closer than about 0.58 d (measured, seed_test). Model units; 0 if A <= 0 or N < 1.
 double poissonSpacing(double totalArea, int particles);
 
 // Returns particles with position (projected onto the input surface), triangle,
 // normal, mass (rho0 = 1 x area; the solver rescales), spacing and velocity zero.
-// Uniform: exactly min(particles, candidates) particles kept by weighted sample
-// elimination (Yuksel 2015) from the projected Loop vertices; mass from the area of
-// the candidates nearest to each particle (a discrete Voronoi area). Loop: every
-// refined vertex; mass from a third of the incident refined-triangle areas.
+// Uniform: kUniformCandidates x particles points drawn uniformly by area over the
+// input triangles (seeded), thinned by dart throwing in a seeded order at a
+// calibrated radius, the small surplus removed by weighted sample elimination
+// (Yuksel 2015): exactly `particles` particles, each of mass rho0 x A / N (the set
+// is even, so every particle covers about the same area). No Loop step and no
+// projection: candidates lie on their triangle. Loop: every vertex of the Loop
+// level chosen by chooseLoopLevel, projected with surface.closest; mass rho0 x a
+// third of the incident refined-triangle areas (on the projected positions).
 // `surface` must be built from `soup`. Deterministic for a given params.seed, for any
 // OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with
 // area), Error(Usage) if particles < 1 with levels < 0.
