@@ -58,21 +58,36 @@ void groupTaperedStroke(const Stroke& s, double step, WidthGroups& groups) {
   if (runKey > 0) groups[runKey].push_back({&s, {runStart, s.points.size() - 1}});
 }
 
+// Stroke the current path every `batch` sub-paths: raster surfaces scan-convert
+// huge paths superlinearly (100k strokes: 3.1 s as one path, 1.0 s in batches of
+// 256, ink equal to 0.005%), while PDF keeps one path per width group.
+struct Batcher {
+  cairo_t* cr;
+  size_t batch;
+  size_t pending = 0;
+  void added() {
+    if (++pending >= batch) flush();
+  }
+  void flush() {
+    if (pending > 0) cairo_stroke(cr);
+    cairo_new_path(cr);
+    pending = 0;
+  }
+};
+
 // Draws one layer in black: all pen-width strokes as one path, then one path per
 // width group of the strokes with per-point widths.
-void paintLayer(cairo_t* cr, const Layer& layer) {
-  bool any = false;
+void paintLayer(cairo_t* cr, const Layer& layer, size_t batch) {
+  Batcher out{cr, batch};
+  cairo_set_line_width(cr, layer.width);
   for (const Stroke& s : layer.strokes) {
     if (s.points.size() < 2 || s.widths.size() == s.points.size()) continue;
     detail::checkStroke(s, layer);
+    if (layer.width <= 0) continue;
     addPolyline(cr, s.points, 0, s.points.size() - 1);
-    any = true;
+    out.added();
   }
-  if (any && layer.width > 0) {
-    cairo_set_line_width(cr, layer.width);
-    cairo_stroke(cr);
-  }
-  cairo_new_path(cr);
+  out.flush();
   const double step = widthStep(layer);
   WidthGroups groups;
   for (const Stroke& s : layer.strokes) {
@@ -81,21 +96,27 @@ void paintLayer(cairo_t* cr, const Layer& layer) {
     groupTaperedStroke(s, step, groups);
   }
   for (const auto& [key, runs] : groups) {
-    for (const auto& [stroke, range] : runs) addPolyline(cr, stroke->points, range.first, range.second);
     cairo_set_line_width(cr, static_cast<double>(key) * step);
-    cairo_stroke(cr);
+    for (const auto& [stroke, range] : runs) {
+      addPolyline(cr, stroke->points, range.first, range.second);
+      out.added();
+    }
+    out.flush();
   }
 }
 
 // Paints the drawing with `scale` device units per drawing unit.
-void paintDrawing(cairo_t* cr, const Drawing& drawing, double scale) {
+void paintDrawing(cairo_t* cr, const Drawing& drawing, double scale, size_t batch) {
   cairo_scale(cr, scale, scale);
   cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const Layer& layer : drawing.layers) paintLayer(cr, layer);
+  for (const Layer& layer : drawing.layers) paintLayer(cr, layer, batch);
   checkCairo(cairo_status(cr), "drawing failed");
 }
+
+constexpr size_t kOnePath = static_cast<size_t>(-1);
+constexpr size_t kRasterBatch = 256;
 
 // Pixel count for `units` drawing units at `scale` pixels per unit.
 int pixelCount(double units, double scale, const char* what) {
@@ -123,7 +144,7 @@ std::string pdfBytes(const Drawing& drawing, const OutputOptions&) {
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT, drawing.description.c_str());
   {
     Context cr(cairo_create(surface.get()), cairo_destroy);
-    paintDrawing(cr.get(), drawing, scale);
+    paintDrawing(cr.get(), drawing, scale, kOnePath);
     cairo_show_page(cr.get());
   }
   cairo_surface_finish(surface.get());
@@ -144,7 +165,7 @@ std::string pngBytes(const Drawing& drawing, const OutputOptions& options) {
     Context cr(cairo_create(surface.get()), cairo_destroy);
     cairo_set_source_rgb(cr.get(), 1, 1, 1);  // paper
     cairo_paint(cr.get());
-    paintDrawing(cr.get(), drawing, scale);
+    paintDrawing(cr.get(), drawing, scale, kRasterBatch);
   }
   std::string bytes;
   checkCairo(cairo_surface_write_to_png_stream(surface.get(), appendToString, &bytes), "cannot encode the PNG");
@@ -163,7 +184,7 @@ GrayImage rasterize(const Drawing& drawing, double pixelsPerUnit) {
   checkCairo(cairo_surface_status(surface.get()), "cannot create the raster");
   {
     Context cr(cairo_create(surface.get()), cairo_destroy);
-    paintDrawing(cr.get(), drawing, pixelsPerUnit);
+    paintDrawing(cr.get(), drawing, pixelsPerUnit, kRasterBatch);
   }
   cairo_surface_flush(surface.get());
   const unsigned char* data = cairo_image_surface_get_data(surface.get());

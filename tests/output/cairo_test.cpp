@@ -1,5 +1,7 @@
 // PDF/PNG writers and the rasteriser: sizes, ink where expected, reproducibility.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -162,6 +164,33 @@ TEST(Pdf, PageInPointsReproducibleAndInked) {
   std::printf("[ pdf ] poppler 30 dpi ink %.1f, rasterize %.1f\n", inkOf(page), inkOf(ref));
   EXPECT_GT(inkOf(page), 200.0);
   EXPECT_NEAR(inkOf(page), inkOf(ref), 0.15 * inkOf(ref));
+}
+
+TEST(Output, EveryFormatIsByteIdenticalAcrossProcesses) {
+  // A fresh process (fork) writes the same drawing: nothing depends on process
+  // state (object counters, dates, addresses).
+  const Drawing d = sampleDrawing();
+  const std::string dir = test::tempDir("repro-process");
+  for (const char* ext : {".svg", ".pdf", ".png"}) {
+    const std::string mine = dir + "/parent" + ext, theirs = dir + "/child" + ext;
+    writeDrawing(d, mine, OutputOptions{});
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      try {
+        writeDrawing(d, theirs, OutputOptions{});
+      } catch (...) {
+        ::_exit(1);
+      }
+      ::_exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << ext;
+    const std::string a = readFile(mine), b = readFile(theirs);
+    EXPECT_GT(a.size(), 500u) << ext;
+    EXPECT_EQ(a, b) << ext << " differs between processes";
+  }
 }
 
 TEST(Pdf, BlankPageIsStillAValidPdf) {

@@ -37,7 +37,8 @@ std::string svgString(const Drawing& drawing, const OutputOptions& options);
 // The PDF (page in points, 1 pt = 1/72 in) and PNG (white background, pixel size =
 // physical size x options.dpi) file contents, drawn with cairo: round caps and
 // joins; per-point widths drawn segment by segment with each segment's average
-// width. The PDF has no creation date (byte-identical run to run) and carries the
+// width (grouped in steps of 1% of the pen width). PDF: one path per layer and
+// width group; PNG/raster: the same, stroked 256 sub-paths at a time (speed). The PDF has no creation date (byte-identical run to run) and carries the
 // title and description as Title and Subject metadata.
 std::string pdfBytes(const Drawing& drawing, const OutputOptions& options);
 std::string pngBytes(const Drawing& drawing, const OutputOptions& options);
