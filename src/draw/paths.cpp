@@ -255,7 +255,37 @@ bool improvePass(Tour& tour, const Candidates& cand) {
   return improved;
 }
 
-// Step 3: greedy order, then up to `passes` 2-opt passes. The live endpoints of
+void improve(Tour& tour, const Candidates& cand, int passes) {
+  for (int pass = 0; pass < passes; ++pass)
+    if (!improvePass(tour, cand)) break;
+}
+
+// The strokes in their given order and direction.
+Tour identityTour(const std::vector<Vec2>& ends) {
+  Tour tour;
+  tour.ends = ends;
+  const int n = static_cast<int>(ends.size() / 2);
+  for (int i = 0; i < n; ++i) {
+    tour.stroke.push_back(i);
+    tour.rev.push_back(0);
+    tour.pos.push_back(i);
+  }
+  return tour;
+}
+
+double tourTravel(const Tour& tour) {
+  double travel = 0;
+  Vec2 at = Vec2::Zero();
+  for (int i = 0; i < tour.size(); ++i) {
+    travel += (tour.start(i) - at).norm();
+    at = tour.end(i);
+  }
+  return travel;
+}
+
+// Step 3: greedy order, then up to `passes` 2-opt passes; the given order (also
+// improved) is kept when it travels less, so ordering never makes the merged
+// strokes' travel worse. The live endpoints of
 // ep.index become exactly those of `strokes` (ep.ofStroke); the index is consumed.
 Tour orderStrokes(const std::vector<Stroke>& strokes, Endpoints& ep, int passes) {
   constexpr int kNeighbours = 6;
@@ -270,8 +300,13 @@ Tour orderStrokes(const std::vector<Stroke>& strokes, Endpoints& ep, int passes)
   Candidates cand;
   if (passes > 0) cand = nearestEndpoints(ep.index, toTour, kNeighbours);
   Tour tour = greedyTour(strokes, ep, toTour);
-  for (int pass = 0; pass < passes; ++pass)
-    if (!improvePass(tour, cand)) break;
+  improve(tour, cand, passes);
+  // Greedy can lose to a good given order: then improve the given order instead
+  Tour given = identityTour(tour.ends);
+  if (tourTravel(given) < tourTravel(tour)) {
+    improve(given, cand, passes);
+    if (tourTravel(given) < tourTravel(tour)) return given;
+  }
   return tour;
 }
 

@@ -271,6 +271,33 @@ TEST(Paths, OrderingIsAPermutationWithReversalAndDeterministic) {
   EXPECT_LT(after.travel, 0.1 * before.travel);
 }
 
+TEST(Paths, OrderingNeverMakesAGoodOrderWorse) {
+  // Greedy from the origin is trapped by this line of dots: 0 -> 1 -> 3 -> -1.5
+  // travels 7.5, the given order 0 -> -1.5 -> 1 -> 3 only 6.
+  Layer dots = makeLayer(LayerRole::Hatch, 0.3);
+  for (const double x : {-1.5, 1.0, 3.0}) dots.strokes.push_back(line({x, 0}, {x, 0.001}));
+  const double given = measurePaths(dots).travel;
+  PathParams greedyOnly;
+  greedyOnly.improvePasses = 0;
+  optimizePaths(dots, greedyOnly);
+  EXPECT_LE(measurePaths(dots).travel, given + 1e-12);
+  EXPECT_LE(measurePaths(dots).travel, 6.0 + 0.002);  // not greedy's 7.5
+  // An optimised layer optimised again never gets worse (random instances)
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 50.0);
+    Layer layer = makeLayer(LayerRole::Hatch, 0.3);
+    for (int i = 0; i < 40; ++i) {
+      const Vec2 a(u(rng), u(rng));
+      layer.strokes.push_back(line(a, a + Vec2(1, 0.5)));
+    }
+    optimizePaths(layer, PathParams{});
+    const double once = measurePaths(layer).travel;
+    optimizePaths(layer, greedyOnly);
+    EXPECT_LE(measurePaths(layer).travel, once + 1e-9) << "seed " << seed;
+  }
+}
+
 TEST(Paths, HundredThousandStrokesOrderWellUnderASecond) {
   // Hatch-like: 100k short parallel segments over a 300 x 300 page, shuffled
   std::mt19937 rng(5u);

@@ -32,7 +32,8 @@ PathStats measurePaths(const Layer& layer);
 //     a chain whose own ends meet within tolerance is closed exactly (a loop).
 //  2. drop: strokes with fewer than two points or shorter than minLength go.
 //  3. order (if params.order): greedy nearest endpoint from (0,0), strokes reversed
-//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal),
+//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal);
+//     if the given order (after merging, also 2-opt improved) travels less, it is kept,
 //     then each closed stroke (first point == last) is rotated to start at the vertex
 //     that makes the jumps into and out of it shortest.
 // Deterministic: the result depends only on the input strokes and params.
