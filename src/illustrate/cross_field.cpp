@@ -51,6 +51,7 @@ struct CrossField::Impl {
   std::vector<Vec3> normal;        // unit n_T or sign-aligned eq. (7)
   const TriangleIndex* surface = nullptr;
   bool sph = false;
+  bool smooth = false;
   int neighbours = 12;
   std::unique_ptr<KdTree> tree;
 
@@ -64,13 +65,14 @@ struct CrossField::Impl {
 };
 
 CrossField::CrossField(const ParticleSet& particles, const TriangleIndex& surface, NormalSource normals,
-                       int neighbours)
+                       int neighbours, bool smoothNormals)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.surface = &surface;
   m.neighbours = std::clamp(neighbours, 1, kMaxNeighbours - 1);
   const size_t n = particles.size();
   m.sph = normals == NormalSource::Sph && particles.sphNormal.size() == n && n > 0;
+  m.smooth = smoothNormals;
   m.cloud.points = particles.position;
   m.unitVelocity.resize(n);
   m.normal.resize(n);
@@ -114,7 +116,7 @@ FieldFrame CrossField::fieldAtParticle(size_t i) const {
 Vec3 CrossField::normalAt(const Vec3& p, int triangle) const {
   const Impl& m = *impl_;
   const Vec3 nt = triangle >= 0 ? m.surface->normal(triangle) : Vec3::Zero();
-  if (!m.sph && nt.squaredNorm() > 0.0) return nt;
+  if (!m.sph && !m.smooth && nt.squaredNorm() > 0.0) return nt;
   // Sign-aligned kernel average of the particle normals (also the fallback on a degenerate triangle).
   size_t idx[kMaxNeighbours];
   double d2[kMaxNeighbours];
@@ -124,8 +126,9 @@ Vec3 CrossField::normalAt(const Vec3& p, int triangle) const {
   const Vec3 ref = nt.squaredNorm() > 0.0 ? nt : m.normal[idx[0]];
   Vec3 sum = Vec3::Zero();
   for (size_t j = 0; j + 1 < k || j == 0; ++j) {
-    const double w = std::pow(1.0 - std::min(d2[j] / r2, 1.0), 2) + (j == 0 ? 1e-12 : 0.0);
     const Vec3& nj = m.normal[idx[j]];
+    const double agree = std::max(0.0, 2.0 * std::abs(nj.dot(ref)) - 1.0);  // 0 beyond 60 degrees
+    const double w = std::pow(1.0 - std::min(d2[j] / r2, 1.0), 2) * agree + (j == 0 ? 1e-12 : 0.0);
     sum += (nj.dot(ref) < 0.0 ? -w : w) * nj;
   }
   return sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : ref;

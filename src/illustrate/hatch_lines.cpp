@@ -29,7 +29,8 @@ struct LineSample {
 struct Pass {
   const char* name;
   bool cross;           // cross field (else direction field)
-  double dsep;          // drawing units
+  double dsep;          // drawing units: d_sep at tone theta2 and darker
+  double dsepLight;     // drawing units: d_sep at tone theta1 (continuous tone; = dsep otherwise)
   ToneLevel minLevel;   // the pass draws where tone.level >= minLevel
   int grid;             // 0: direction-field lines, 1: cross-field lines
   Layer* layer;
@@ -42,6 +43,14 @@ struct PassCounts {
 enum Stop { kOccluded, kTone, kNear, kSingular, kBoundary, kLength, kStops };
 const char* const kStopNames[kStops] = {"occluded", "tone", "spacing", "singular", "boundary", "length"};
 
+// d_sep where the tone is `tone`: 1 / d_sep linear in the tone cosine between
+// dsepLight at theta1 and dsep at theta2, dsep below (Jobard & Lefer's variable density).
+double dsepAt(const Pass& pass, const Tone& tone, const IllustrationParams& p) {
+  if (pass.dsepLight == pass.dsep || tone.light <= p.theta2) return pass.dsep;
+  const double f = std::min(1.0, (tone.light - p.theta2) / (p.theta1 - p.theta2));
+  return 1.0 / ((1.0 - f) / pass.dsep + f / pass.dsepLight);
+}
+
 class LineHatcher {
  public:
   LineHatcher(const IllustrationContext& ctx, Illustration& out);
@@ -50,6 +59,7 @@ class LineHatcher {
  private:
   LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
   bool allowed(const LineSample& s, const Pass& pass) const;
+  double dsepAt(const Pass& pass, const Tone& tone) const { return hatch::dsepAt(pass, tone, ctx_.params); }
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
   bool trySeed(const Vec2& xy, const Pass& pass);
@@ -127,7 +137,7 @@ Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& n
 std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double sign, const Pass& pass, int line) {
   std::vector<LineSample> half;
   DrawingGrid& grid = grids_[pass.grid];
-  const double dtest = ctx_.params.testRatio * pass.dsep, gap = 2.5 * pass.dsep;
+  const double gap = 2.5 * pass.dsepLight;
   LineSample cur = seed;
   cur.dir = sign * seed.dir;
   double arc = 0.0;
@@ -136,7 +146,9 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
     LineSample next;
     Stop stop = advance(cur, pass, next);
     const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
-    if (stop == kStops && grid.near(next.xy, dtest, line, sign * (arc + moved), gap)) stop = kNear;
+    if (stop == kStops &&
+        grid.near(next.xy, ctx_.params.testRatio * dsepAt(pass, next.tone), line, sign * (arc + moved), gap))
+      stop = kNear;
     if (stop == kStops) {
       stagnant = moved < 0.02 * step_ ? stagnant + 1 : 0;  // e.g. heading straight at the eye
       if (arc + moved > maxArc_ || stagnant > 20) stop = kLength;
@@ -179,7 +191,7 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
   const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
   if (sp.triangle < 0) return false;
   LineSample seed = evaluate(sp, pass);
-  if (!allowed(seed, pass) || grid.near(seed.xy, 0.95 * pass.dsep, -1, 0.0, 0.0)) return false;
+  if (!allowed(seed, pass) || grid.near(seed.xy, 0.95 * dsepAt(pass, seed.tone), -1, 0.0, 0.0)) return false;
   // Trace both ways from the seed.
   const int id = nextLine_++;
   ++counts_.traced;
@@ -204,14 +216,15 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
 
 // Jobard & Lefer's candidates: d_sep to either side of the line, every d_sep along it.
 void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pass) {
-  double since = pass.dsep;
+  double since = pass.dsepLight;
   for (size_t i = 0; i < line.size(); ++i) {
     if (i > 0) since += (line[i].xy - line[i - 1].xy).norm();
-    if (since < pass.dsep) continue;
+    const double dsep = dsepAt(pass, line[i].tone);
+    if (since < dsep) continue;
     const Vec2 t = line[std::min(i + 1, line.size() - 1)].xy - line[i > 0 ? i - 1 : 0].xy;
     if (t.norm() <= 0.0) continue;
     since = 0.0;
-    const Vec2 nrm = Vec2(-t.y(), t.x()).normalized() * pass.dsep;
+    const Vec2 nrm = Vec2(-t.y(), t.x()).normalized() * dsep;
     trySeed(line[i].xy + nrm, pass);
     trySeed(line[i].xy - nrm, pass);
   }
@@ -243,11 +256,16 @@ void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
 
 void LineHatcher::run() {
   const IllustrationParams& p = ctx_.params;
-  const Pass passes[] = {
-      {"hatch", false, ctx_.mm(p.spacing), ToneLevel::Midtone, 0, &out_.hatch},
-      {"hatch_shadow", false, 0.5 * ctx_.mm(p.spacing), ToneLevel::Shadow, 0, &out_.hatch},
-      {"cross", true, ctx_.mm(p.crossSpacing), ToneLevel::Shadow, 1, &out_.cross},
-  };
+  const double s = ctx_.mm(p.spacing), c = ctx_.mm(p.crossSpacing);
+  std::vector<Pass> passes;
+  if (p.continuousTone) {
+    passes = {{"hatch", false, 0.5 * s, 1.5 * s, ToneLevel::Midtone, 0, &out_.hatch},
+              {"cross", true, c, c, ToneLevel::Shadow, 1, &out_.cross}};
+  } else {
+    passes = {{"hatch", false, s, s, ToneLevel::Midtone, 0, &out_.hatch},
+              {"hatch_shadow", false, 0.5 * s, 0.5 * s, ToneLevel::Shadow, 0, &out_.hatch},
+              {"cross", true, c, c, ToneLevel::Shadow, 1, &out_.cross}};
+  }
   out_.stats["lines"] = Json::object();
   for (const Pass& pass : passes) runPass(pass);
   Json stops = Json::object();

@@ -68,7 +68,8 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   if (particles.size() == 0 || soup.triangles.empty()) return out;
 
   // Fields and visibility.
-  const CrossField field(particles, surface, params.normals, params.fieldNeighbours);
+  const bool smooth = params.smoothNormals && params.style == StrokeStyle::Lines;
+  const CrossField field(particles, surface, params.normals, params.fieldNeighbours, smooth);
   const StrokeVisibility visibility(soup, camera, depth, params.depthTolerance);
   const IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";

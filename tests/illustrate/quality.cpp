@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "hatch/illustrate/tone.h"
+#include "hatch/output/write.h"
 #include "hatch/view/shading.h"
 #include "scene.h"
 
@@ -12,28 +13,6 @@ namespace hatch::test {
 namespace {
 
 using Image = std::vector<double>;
-
-// Antialiased coverage of one segment of width w (drawing units), max-composited.
-void drawSegment(InkImage& img, const Vec2& a, const Vec2& b, double w) {
-  const Vec2 pa = a * img.ppu, pb = b * img.ppu;
-  const double r = 0.5 * std::max(w * img.ppu, 1.0);
-  const int x0 = std::max(0, static_cast<int>(std::floor(std::min(pa.x(), pb.x()) - r - 1)));
-  const int x1 = std::min(img.cols - 1, static_cast<int>(std::ceil(std::max(pa.x(), pb.x()) + r + 1)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(std::min(pa.y(), pb.y()) - r - 1)));
-  const int y1 = std::min(img.rows - 1, static_cast<int>(std::ceil(std::max(pa.y(), pb.y()) + r + 1)));
-  const Vec2 d = pb - pa;
-  const double len2 = d.squaredNorm();
-  const double scale = std::min(1.0, w * img.ppu);  // hairlines thinner than a pixel: partial ink
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const Vec2 c(x + 0.5, y + 0.5);
-      const double t = len2 > 0 ? std::clamp((c - pa).dot(d) / len2, 0.0, 1.0) : 0.0;
-      const double dist = (c - (pa + t * d)).norm();
-      const double cov = std::clamp(r - dist + 0.5, 0.0, 1.0) * scale;
-      double& v = img.ink[static_cast<size_t>(y) * img.cols + x];
-      v = std::max(v, cov);
-    }
-}
 
 // Separable Gaussian blur, sigma in pixels, zero outside.
 Image blur(const Image& in, int cols, int rows, double sigma) {
@@ -115,21 +94,22 @@ double coherence(const InkImage& img, const std::vector<char>& mask, double sigm
 }  // namespace
 
 InkImage inkImage(const Illustration& ill, const Camera& camera, double ppu) {
+  // The drawing the writers would see (outline layer aside), rasterized like the PNG.
+  Drawing drawing;
+  drawing.width = camera.width;
+  drawing.height = camera.height;
+  drawing.layers = {ill.hatch, ill.cross, ill.silhouette};
+  const GrayImage gray = rasterize(drawing, ppu);
   InkImage img;
   img.ppu = ppu;
-  img.cols = static_cast<int>(std::lround(camera.width * ppu));
-  img.rows = static_cast<int>(std::lround(camera.height * ppu));
-  img.ink.assign(static_cast<size_t>(img.cols) * img.rows, 0.0);
-  for (const Layer* layer : {&ill.hatch, &ill.cross, &ill.silhouette})
-    for (const Stroke& s : layer->strokes)
-      for (size_t i = 1; i < s.points.size(); ++i) {
-        const double w = s.widths.empty() ? layer->width : 0.5 * (s.widths[i - 1] + s.widths[i]);
-        drawSegment(img, s.points[i - 1], s.points[i], w);
-      }
+  img.cols = gray.cols;
+  img.rows = gray.rows;
+  img.ink.resize(gray.pixels.size());
+  for (size_t i = 0; i < gray.pixels.size(); ++i) img.ink[i] = 1.0 - gray.pixels[i] / 255.0;
   return img;
 }
 
-Quality measure(const Scene& scene, const Illustration& ill, const IllustrationParams& params) {
+Quality measure(const Scene& scene, const Illustration& ill, const IllustrationParams& params, bool withCoherence) {
   const double ppu = 1.5;
   const InkImage img = inkImage(ill, scene.camera, ppu);
   const ToneImage tone = lambertTone(scene.soup, scene.camera, *scene.depth, Vec3::Zero());
@@ -183,7 +163,12 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
       b.push_back(bd[i] / bm[i]);
     }
   q.spearman = a.size() > 2 ? pearson(ranks(a), ranks(b)) : 0.0;
-  q.coherence = coherence(img, mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
+  if (withCoherence) {
+    q.coherence = coherence(img, mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
+    Illustration hatchOnly;
+    hatchOnly.hatch = ill.hatch;
+    q.hatchCoherence = coherence(inkImage(hatchOnly, scene.camera, ppu), mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
+  }
   // Mean raw ink per tone level of the Lambert cosine (headlight: cosine = 1 - darkness).
   double sum[4] = {0, 0, 0, 0}, cnt[4] = {0, 0, 0, 0};
   for (size_t i = 0; i < N; ++i) {
@@ -200,8 +185,8 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
 std::string describe(const Quality& q) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "spearman %.3f  ink_off %.4f  coherence %.3f  ink_area %.3f  level_ink h %.3f m %.3f s %.3f sil %.3f",
-                q.spearman, q.inkOff, q.coherence, q.inkArea, q.levelInk[0], q.levelInk[1], q.levelInk[2], q.levelInk[3]);
+                "spearman %.3f  ink_off %.4f  coherence %.3f (hatch %.3f)  ink_area %.3f  level_ink h %.3f m %.3f s %.3f sil %.3f",
+                q.spearman, q.inkOff, q.coherence, q.hatchCoherence, q.inkArea, q.levelInk[0], q.levelInk[1], q.levelInk[2], q.levelInk[3]);
   return buf;
 }
 

@@ -53,11 +53,14 @@ struct Quality {
   double spearman = 0.0;      // rank correlation, blurred ink density vs blurred Lambert darkness
   double inkOff = 0.0;        // fraction of the ink farther than one thick stroke from the model
   double coherence = 0.0;     // ink-weighted mean structure-tensor coherence of the ink
+  double hatchCoherence = 0.0;  // the same, of the hatch layer (direction field) alone
   double inkArea = 0.0;       // inked area / visible model area
   double levelInk[4] = {0, 0, 0, 0};  // mean ink coverage per tone level (from the Lambert cosine)
 };
 // Measures the drawing against the headlight Lambertian darkness of the scene.
-Quality measure(const Scene& scene, const Illustration& ill, const IllustrationParams& params);
+// withCoherence = false skips the (slow) coherence measures.
+Quality measure(const Scene& scene, const Illustration& ill, const IllustrationParams& params,
+                bool withCoherence = true);
 std::string describe(const Quality& q);
 
 }  // namespace hatch::test

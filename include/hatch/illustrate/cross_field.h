@@ -37,8 +37,10 @@ class CrossField {
   // Keeps copies of what it needs. With NormalSource::Sph and an empty
   // particles.sphNormal, falls back to triangle normals (usesSphNormals() is false).
   // An empty particle set is valid: every query is undefined (coherence 0).
+  // smoothNormals: normalAt averages the particles' normals even with
+  // NormalSource::Triangle (see IllustrationParams::smoothNormals).
   CrossField(const ParticleSet& particles, const TriangleIndex& surface, NormalSource normals,
-             int neighbours = 12);
+             int neighbours = 12, bool smoothNormals = false);
   ~CrossField();
   CrossField(CrossField&&) noexcept;
   CrossField& operator=(CrossField&&) noexcept;
@@ -50,7 +52,8 @@ class CrossField {
   Vec3 particleNormal(size_t i) const;
   // The particle's own fields (the paper's per-particle vectors).
   FieldFrame fieldAtParticle(size_t i) const;
-  // Unit normal at surface point p lying on `triangle`: n_T, or the interpolated eq. (7).
+  // Unit normal at surface point p lying on `triangle`: n_T, or (Sph or smoothNormals)
+  // the kernel average of the particle normals within 60 degrees of n_T, sign-aligned with n_T.
   Vec3 normalAt(const Vec3& p, int triangle) const;
   // Interpolated fields at surface point p on `triangle`.
   FieldFrame fieldAt(const Vec3& p, int triangle) const;

@@ -10,6 +10,11 @@
 //   Spacing (drawing units): a line starts only where no line of its family is
 //   closer than d_sep and stops where one is closer than d_test = testRatio x d_sep
 //   (a uniform drawing grid answers the queries). Passes, in order:
+//   continuousTone (default; Jobard & Lefer's variable density):
+//     1. direction field, d_sep from 1.5 x spacing at theta1 to spacing / 2 at theta2
+//        (1 / d_sep linear in the tone cosine) and spacing / 2 in shadows
+//     2. cross field,     d_sep = crossSpacing,  in shadows (its own grid)
+//   the paper's steps (continuousTone = false):
 //     1. direction field, d_sep = spacing,       where the tone is midtone or darker
 //     2. direction field, d_sep = spacing / 2,   in shadows (between the lines of 1)
 //     3. cross field,     d_sep = crossSpacing,  in shadows (its own grid)

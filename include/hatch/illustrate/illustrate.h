@@ -26,6 +26,10 @@ struct IllustrationParams {
   double silhouetteBand = 0.12;   // 0 < d < band: silhouette (both fields, thick)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
   NormalSource normals = NormalSource::Triangle;
+  bool smoothNormals = true;      // lines style: the normal at a surface point is the kernel average of
+                                  // the nearby particles' normals (n_T or eq. 7) rather than the one
+                                  // triangle's, so tone boundaries do not follow the facets
+                                  // (normals more than 60 degrees apart are not averaged: creases stay)
   StrokeStyle style = StrokeStyle::Lines;
   // Every length below is in millimetres on the paper; illustrate() multiplies by
   // `unitsPerMm` (drawing units per millimetre, set by render() from the page).
@@ -37,6 +41,9 @@ struct IllustrationParams {
   double segmentLength = 2.0;
   // Lines style
   double spacing = 1.2;           // d_sep in midtones; shadows use spacing / 2 (and cross)
+  bool continuousTone = true;     // d_sep follows the tone inside the midtones: 1 / d_sep linear in the
+                                  // tone cosine from 1.5 x spacing at theta1 to spacing / 2 at theta2
+                                  // (false: the paper's steps, spacing then spacing / 2)
   double testRatio = 0.5;         // d_test = testRatio x d_sep
   double minLength = 1.5;         // no line shorter than this
   double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
