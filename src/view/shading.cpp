@@ -1,4 +1,7 @@
-// Lambertian reference shading on the depth buffer's pixels.
+// Lambertian reference shading on the depth buffer's pixels. With the headlight (zero
+// light direction) the darkness is 1 - d_i, d_i = -<d_view, n_T> / (|d_view| |n_T|) the
+// paper's view-dependent tone value (section 4, "Surface art style rules"; the paper
+// puts the light along d_view), with n_T turned toward the viewer.
 #include "hatch/view/shading.h"
 
 #include <algorithm>
