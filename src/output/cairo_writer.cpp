@@ -139,9 +139,10 @@ std::string pdfBytes(const Drawing& drawing, const OutputOptions&) {
   checkCairo(cairo_surface_status(surface.get()), "cannot create the PDF");
   // No /CreationDate: byte-identical output run to run (DEPENDENCIES.md, cairo)
   cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, drawing.title.c_str());
-  if (!drawing.description.empty())
-    cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT, drawing.description.c_str());
+  const std::string title = detail::toValidText(drawing.title);
+  const std::string subject = detail::toValidText(drawing.description);
+  cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_TITLE, title.c_str());
+  if (!subject.empty()) cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT, subject.c_str());
   {
     Context cr(cairo_create(surface.get()), cairo_destroy);
     paintDrawing(cr.get(), drawing, scale, kOnePath);

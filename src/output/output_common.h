@@ -9,6 +9,11 @@
 
 namespace hatch::detail {
 
+// `text` as valid UTF-8 without the characters XML 1.0 forbids: invalid bytes become
+// U+FFFD, C0 controls other than tab/LF/CR and U+FFFE/U+FFFF are dropped. Used for
+// SVG text and PDF metadata (cairo rejects invalid UTF-8).
+std::string toValidText(const std::string& text);
+
 // Throws Error(Usage) unless the page size is finite and positive and the unit known.
 inline void checkPage(const Drawing& drawing) {
   inchesPerUnit(drawing.unit);  // throws Error(Usage) for an unknown unit

@@ -52,9 +52,11 @@ size_t utf8Sequence(const std::string& s, size_t i, char32_t& cp) {
 
 }  // namespace
 
-std::string xmlEscape(const std::string& text) {
+namespace detail {
+
+std::string toValidText(const std::string& text) {
   std::string out;
-  out.reserve(text.size() + 16);
+  out.reserve(text.size());
   for (size_t i = 0; i < text.size();) {
     char32_t cp = 0;
     const size_t len = utf8Sequence(text, i, cp);
@@ -63,19 +65,29 @@ std::string xmlEscape(const std::string& text) {
       ++i;
       continue;
     }
-    if (cp == 0xFFFE || cp == 0xFFFF || (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r')) {
-      i += len;  // not allowed anywhere in an XML 1.0 document
-      continue;
-    }
-    switch (cp) {
+    // Dropped: code points an XML 1.0 document may not contain
+    if (!(cp == 0xFFFE || cp == 0xFFFF || (cp < 0x20 && cp != '\t' && cp != '\n' && cp != '\r')))
+      out.append(text, i, len);
+    i += len;
+  }
+  return out;
+}
+
+}  // namespace detail
+
+std::string xmlEscape(const std::string& text) {
+  const std::string valid = detail::toValidText(text);
+  std::string out;
+  out.reserve(valid.size() + 16);
+  for (const char c : valid) {
+    switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&apos;"; break;
-      default: out.append(text, i, len);
+      default: out += c;
     }
-    i += len;
   }
   return out;
 }

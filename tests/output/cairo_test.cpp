@@ -193,6 +193,26 @@ TEST(Output, EveryFormatIsByteIdenticalAcrossProcesses) {
   }
 }
 
+TEST(Pdf, MetadataSurvivesInvalidUtf8AndSpecialCharacters) {
+  Drawing d = sampleDrawing();
+  d.title = std::string("bad\xff\xfe title \x01 (paren) \\ ok\xc3\xa9");
+  const std::string dir = test::tempDir("pdf-meta");
+  writeDrawing(d, dir + "/m.pdf", OutputOptions{});
+  ASSERT_EQ(std::system(("printf '\\n' > '" + dir + "/info.txt' && pdfinfo '" + dir + "/m.pdf' >> '" + dir + "/info.txt'").c_str()), 0);
+  const std::string info = readFile(dir + "/info.txt");
+  // pdfinfo prints "Key:   value" lines
+  const auto field = [&](const std::string& key) {
+    const size_t at = info.find("\n" + key + ":");
+    if (at == std::string::npos) return std::string("<missing>");
+    const size_t from = info.find_first_not_of(' ', at + key.size() + 2);
+    return info.substr(from, info.find('\n', from) - from);
+  };
+  EXPECT_EQ(field("Title"), "bad\xEF\xBF\xBD\xEF\xBF\xBD title  (paren) \\ ok\xc3\xa9");
+  EXPECT_EQ(field("Subject"), d.description);
+  EXPECT_EQ(field("Pages"), "1");
+  EXPECT_EQ(field("CreationDate"), "<missing>");
+}
+
 TEST(Pdf, BlankPageIsStillAValidPdf) {
   Drawing d;
   d.width = 8.5;
