@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 
+#include "hatch/core/error.h"
 #include "point_index.h"
 
 namespace hatch {
@@ -378,6 +379,10 @@ PathStats measurePaths(const Layer& layer) {
 
 void optimizePaths(Layer& layer, const PathParams& params) {
   // Strokes without a segment carry no ink
+  for (const Stroke& s : layer.strokes)
+    for (const Vec2& p : s.points)
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
+        throw Error(Error::Kind::Runtime, "", "layer '" + layerLabel(layer) + "' has a non-finite stroke point");
   std::vector<Stroke> strokes;
   strokes.reserve(layer.strokes.size());
   for (Stroke& s : layer.strokes)

@@ -1,6 +1,8 @@
 // Path optimisation: ink preserved, travel reduced, merging, dropping, determinism, speed.
 #include "hatch/draw/paths.h"
 
+#include "hatch/core/error.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +73,19 @@ TEST(Paths, EmptyLayerStaysEmpty) {
   EXPECT_EQ(st.strokes, 0u);
   EXPECT_EQ(st.ink, 0.0);
   EXPECT_EQ(st.travel, 0.0);
+}
+
+TEST(Paths, NonFinitePointsThrowAndLeaveTheLayerAlone) {
+  Layer layer = makeLayer(LayerRole::Hatch, 0.3);
+  layer.strokes = {line({0, 0}, {1, 0}), line({2, 0}, {std::nan(""), 1})};
+  try {
+    optimizePaths(layer, PathParams{});
+    FAIL() << "NaN accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Runtime);
+  }
+  EXPECT_EQ(layer.strokes.size(), 2u);
+  EXPECT_EQ(layer.strokes[0].points.size(), 2u);
 }
 
 TEST(Paths, MeasureCountsInkAndTravelFromOrigin) {

@@ -37,6 +37,7 @@ PathStats measurePaths(const Layer& layer);
 //     then each closed stroke (first point == last) is rotated to start at the vertex
 //     that makes the jumps into and out of it shortest.
 // Deterministic: the result depends only on the input strokes and params.
+// Throws Error(Runtime) (layer left unchanged) if a point is NaN or infinite.
 void optimizePaths(Layer& layer, const PathParams& params);
 
 }  // namespace hatch
