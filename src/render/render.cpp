@@ -25,16 +25,16 @@ using Clock = std::chrono::steady_clock;
 // Wall time per stage, in seconds, gathered into the --stats "seconds" object.
 class StageTimer {
  public:
-  explicit StageTimer(Json& out) : out_(out), start_(Clock::now()) {}
   void lap(const char* stage) {
     auto now = Clock::now();
-    out_[stage] = std::chrono::duration<double>(now - start_).count();
+    seconds_[stage] = std::chrono::duration<double>(now - start_).count();
     start_ = now;
   }
+  const Json& seconds() const { return seconds_; }
 
  private:
-  Json& out_;
-  Clock::time_point start_;
+  Json seconds_ = Json::object();
+  Clock::time_point start_ = Clock::now();
 };
 
 void validate(const RenderParams& p) {
@@ -183,7 +183,7 @@ RenderResult render(const std::string& modelPath, const RenderParams& params, Lo
   RenderResult result;
   Json& stats = result.stats;
   stats["model"] = std::filesystem::path(modelPath).filename().string();
-  StageTimer timer(stats["seconds"]);
+  StageTimer timer;
 
   // Load mesh: a soup, every face kept
   LoadReport loaded;
@@ -220,6 +220,7 @@ RenderResult render(const std::string& modelPath, const RenderParams& params, Lo
   result.drawing = assemble(params, scene, std::move(ill), &stats);
   result.camera = camera;
   timer.lap("paths");
+  stats["seconds"] = timer.seconds();
   return result;
 }
 
