@@ -9,6 +9,12 @@
 // (binary) of the first problem, so OpenMesh only ever reads well-formed files.
 // The scanners also keep the coordinates in double precision: OpenMesh hands
 // vertices over as float.
+// OpenMesh 9's OFF and PLY readers also misread some valid files (measured: OFF
+// comments, counts on the "OFF" line, face colours; PLY face properties before the
+// index list, faces before vertices, vertex list properties, uint index lists,
+// extra elements). For those two formats the scanner writes a canonical copy of
+// what it parsed (`Scan::normalized`) and OpenMesh reads that. OBJ goes as it is,
+// or without its comments if a statement line has one; STL as it is.
 
 #include <cstdint>
 #include <string>

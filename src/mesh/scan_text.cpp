@@ -115,7 +115,7 @@ long long objCornerIndex(const std::string& path, std::string_view token, size_t
   size_t count = 0, start = 0;
   for (size_t i = 0; i <= token.size(); ++i) {
     if (i == token.size() || token[i] == '/') {
-      if (count == 3) count = 4;
+      if (count >= 3) count = 4;  // too many parts
       else parts[count++] = token.substr(start, i - start);
       start = i + 1;
     }
@@ -137,9 +137,12 @@ Scan scanObj(const std::string& path, std::string_view bytes) {
   std::vector<Pending> forward;  // positive indices beyond the vertices read so far
   LineReader reader(bytes);
   std::string_view line;
+  bool inlineComments = false;
   while (reader.next(line)) {
-    std::vector<std::string_view> tokens = splitTokens(stripComment(line));
+    const std::string_view content = stripComment(line);
+    std::vector<std::string_view> tokens = splitTokens(content);
     if (tokens.empty()) continue;
+    inlineComments |= content.size() < line.size();
     const long ln = reader.lineNumber();
     if (tokens[0] == "v") {
       scan.positions.push_back(parseVertex(path, tokens, 1, scan.vertices, ln));
@@ -157,6 +160,12 @@ Scan scanObj(const std::string& path, std::string_view bytes) {
   }
   for (const Pending& p : forward)
     if (p.index > static_cast<long long>(scan.vertices)) indexOutOfRange(path, p.face, p.index, scan.vertices, p.line);
+  // OpenMesh's OBJ reader takes a comment after a statement for indices
+  // ("f 1 2 #3" gives index -1): it reads a copy without comments then.
+  if (inlineComments) {
+    LineReader copy(bytes);
+    while (copy.next(line)) scan.normalized.append(stripComment(line)).append("\n");
+  }
   return scan;
 }
 

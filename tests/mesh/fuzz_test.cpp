@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 
@@ -51,14 +52,50 @@ void checkMutants(const std::string& name, const std::string& bytes, int cases, 
       for (const Vec3& p : s.positions) ASSERT_TRUE(p.allFinite()) << name << " case " << c;
       ++loaded;
     } catch (const Error& e) {
+      if (e.cause().find("disagree") != std::string::npos || e.cause().find("rejected") != std::string::npos)
+        fs::copy_file(path, path + ".case" + std::to_string(c), fs::copy_options::overwrite_existing);  // kept to reproduce
       ASSERT_EQ(e.kind(), Error::Kind::Input) << name << " case " << c << ": " << e.what();
       ASSERT_FALSE(e.cause().empty());
+      // The validation pass, not OpenMesh, finds what is wrong: it names the line or offset.
+      EXPECT_EQ(e.cause().find("disagree"), std::string::npos) << name << " case " << c << ": " << e.what();
+      EXPECT_EQ(e.cause().find("rejected the file"), std::string::npos) << name << " case " << c << ": " << e.what();
       ++rejected;
     }
   }
   // Both outcomes occur: the mutations are neither all harmless nor all fatal.
   EXPECT_GT(loaded, 0) << name;
   EXPECT_GT(rejected, 0) << name;
+}
+
+// HATCH_FUZZ_CASES=<n> runs n mutants per fixture (default 120; e.g. 5000 in a sanitizer build).
+int caseCount() {
+  const char* env = std::getenv("HATCH_FUZZ_CASES");
+  return env && std::atoi(env) > 0 ? std::atoi(env) : 120;
+}
+
+// A textured OBJ (v/vt/vn references, groups, comments).
+std::string texturedObj(const TriangleSoup& s) {
+  std::string o = "mtllib m.mtl\no fixture\n";
+  for (const Vec3& p : s.positions) o += "v " + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + "\n";
+  for (size_t i = 0; i < 8; ++i) o += "vt 0." + std::to_string(i) + " 0.5\nvn 0 0 1\n";
+  o += "g g1\nusemtl a\ns 1\n";
+  for (size_t t = 0; t < s.triangles.size(); ++t) {
+    o += "f";
+    for (int v : s.triangles[t]) o += " " + std::to_string(v + 1) + "/" + std::to_string(1 + (t + v) % 8) + "/" + std::to_string(1 + t % 8);
+    o += "\n";
+  }
+  return o;
+}
+
+// A PLY with properties and elements OpenMesh's own reader mishandles.
+std::string richPly(const TriangleSoup& s) {
+  std::string o = "ply\nformat ascii 1.0\ncomment rich\nelement face " + std::to_string(s.triangles.size()) +
+                  "\nproperty uchar flags\nproperty list uchar uint vertex_indices\nelement vertex " +
+                  std::to_string(s.positions.size()) + "\nproperty float nx\nproperty double x\nproperty double y\n"
+                  "property double z\nproperty list uchar float uv\nelement edge 1\nproperty int a\nproperty int b\nend_header\n";
+  for (const Tri& t : s.triangles) o += "1 3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  for (const Vec3& p : s.positions) o += "0 " + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + " 2 0.5 0.25\n";
+  return o + "0 1\n";
 }
 
 class Fuzz : public ::testing::Test {
@@ -69,7 +106,7 @@ class Fuzz : public ::testing::Test {
     f.push_back({0, 1, 2, 3});  // one polygon
     return f;
   }();
-  static constexpr int kCases = 120;
+  const int kCases = caseCount();
 };
 
 TEST_F(Fuzz, Obj) { checkMutants("m.obj", objText(mesh_.positions, faces_, true), kCases, 1); }
@@ -78,6 +115,18 @@ TEST_F(Fuzz, PlyAscii) { checkMutants("m.ply", plyAsciiText(mesh_.positions, fac
 TEST_F(Fuzz, PlyBinary) { checkMutants("m.ply", plyBinaryBytes(mesh_.positions, faces_), kCases, 4); }
 TEST_F(Fuzz, PlyBinaryBigEndian) { checkMutants("m.ply", plyBinaryBytes(mesh_.positions, faces_, true), kCases, 5); }
 TEST_F(Fuzz, StlAscii) { checkMutants("m.stl", stlAsciiText(mesh_), kCases, 6); }
+TEST_F(Fuzz, ObjTextured) { checkMutants("t.obj", texturedObj(mesh_), kCases, 8); }
+TEST_F(Fuzz, OffWithColours) {
+  std::string off = "COFF\n# colours\n" + std::to_string(mesh_.positions.size()) + " " + std::to_string(faces_.size()) + " 0\n";
+  for (const Vec3& p : mesh_.positions) off += num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + " 255 0 0 255\n";
+  for (const auto& f : faces_) {
+    off += std::to_string(f.size());
+    for (int v : f) off += " " + std::to_string(v);
+    off += " 0.5 0.5 0.5\n";
+  }
+  checkMutants("c.off", off, kCases, 9);
+}
+TEST_F(Fuzz, PlyRich) { checkMutants("r.ply", richPly(mesh_), kCases, 10); }
 TEST_F(Fuzz, StlBinary) { checkMutants("m.stl", stlBinaryBytes(mesh_), kCases, 7); }
 
 }  // namespace

@@ -250,6 +250,11 @@ TEST(LoadMesh, ObjExtrasAndOffVariantsRead) {
   EXPECT_EQ(a.triangles.size(), 1u);  // the second face repeats index 3: degenerate
   EXPECT_EQ(a.triangles[0], (Tri{0, 1, 2}));
   EXPECT_EQ(r.degenerateDropped, 1u);
+  // A comment glued to a statement: OpenMesh alone reads "#4" as index -1.
+  TriangleSoup c = loadMesh(writeFixture(dir, "comment.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 #4\nf 2 4 3#\n"));
+  ASSERT_EQ(c.triangles.size(), 2u);
+  EXPECT_EQ(c.triangles[0], (Tri{0, 1, 2}));
+  EXPECT_EQ(c.triangles[1], (Tri{1, 3, 2}));
   // OFF with comments, counts on the OFF line, colours after vertices and faces.
   const std::string off = "COFF 4 2 0\n# comment\n0 0 0 255 0 0\n1 0 0 0 255 0\n\n0 1 0 0 0 255 # c\n1 1 0 1 1 1\n"
                           "3 0 1 2 1.0 0.0 0.0\n# between\n3 1 3 2\n";
