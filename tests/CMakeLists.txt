@@ -4,7 +4,7 @@ include(GoogleTest)
 # Shared test support: the mesh suite (generated fixtures + shipped models).
 add_library(hatch_test_support STATIC support/mesh_suite.cpp)
 target_link_libraries(hatch_test_support PUBLIC hatch_mesh GTest::gtest)
-target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hatch_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(hatch_test_support PUBLIC
   HATCH_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   HATCH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
