@@ -23,7 +23,7 @@ double hash01(unsigned seed, std::uint64_t index, std::uint64_t stream) {
 }
 
 constexpr double kSurplus = 0.04;       // dart throwing aims at (1 + kSurplus) x target, elimination trims
-constexpr double kRadiusGuess = 0.70;   // first radius: kRadiusGuess x sqrt(A / target), measured with 3 candidates each
+constexpr double kRadiusGuess = 0.635;  // first radius x sqrt(A / aim): bunny, 3 candidates per particle, kept ~aim
 constexpr int kMaxPasses = 5;
 
 // One dart-throwing pass: candidates in `order`, kept when no kept point is closer than r.
@@ -83,36 +83,63 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   return out;
 }
 
-std::vector<int> poissonDiskSample(const std::vector<Vec3>& pts, int target, double area, unsigned seed) {
-  const int m = static_cast<int>(pts.size());
-  if (target >= m) return eliminateSamples(pts, target, 1.0, seed);  // keeps all
-  // A seeded order: candidates sorted by a hash of (seed, index).
-  std::vector<std::pair<std::uint64_t, int>> keyed(m);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < m; ++i) keyed[i] = {splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(i) ^ 0xda7ULL), i};
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<int> order(m);
-  for (int i = 0; i < m; ++i) order[i] = keyed[i].second;
-  // Calibrate the radius: the kept count scales about as 1 / r^2.
-  const double aim = (1.0 + kSurplus) * target;
-  double r = kRadiusGuess * std::sqrt(area / aim);
-  std::vector<int> best;
-  double cell = 0.0;
-  std::unique_ptr<PointGrid> grid;
-  for (int pass = 0; pass < kMaxPasses; ++pass) {
-    if (2.0 * r > cell) {
-      cell = 2.6 * r;  // room for later, larger radii without a rebuild
-      grid = std::make_unique<PointGrid>(pts, cell);
+namespace {
+
+// The dart-throwing order: blocks of 2^kBlockBits grid cells a side (contiguous runs
+// of the Morton order) one after another, the candidates of a block in a seeded
+// random order. Random within a block keeps the adsorption unbiased; blocks in turn
+// keep memory local (a fully random order was 10x slower: a cache miss per neighbour).
+constexpr int kBlockBits = 3;
+
+std::vector<int> throwingOrder(const PointGrid& grid, const std::vector<int>& original, unsigned seed) {
+  std::vector<int> order;
+  order.reserve(original.size());
+  std::vector<std::pair<std::uint64_t, int>> run;
+  for (int c = 0; c < grid.cellCount();) {
+    const std::uint64_t block = grid.cellKey(c) >> (3 * kBlockBits);
+    int end = c;
+    while (end < grid.cellCount() && grid.cellKey(end) >> (3 * kBlockBits) == block) ++end;
+    run.clear();
+    for (int k = grid.cellBegin(c); k < grid.cellBegin(end); ++k) {
+      const int i = grid.order()[k];
+      run.push_back({splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(original[i]) ^ 0xda7ULL), i});
     }
-    std::vector<int> kept = throwDarts(pts, order, *grid, r);
-    const bool enough = static_cast<int>(kept.size()) >= target;
-    if (better(kept, best, target)) best = kept;
-    if (enough && kept.size() <= (1.0 + 2.0 * kSurplus) * target) break;
-    r *= std::sqrt(double(kept.size()) / aim);
+    std::sort(run.begin(), run.end());
+    for (const auto& e : run) order.push_back(e.second);
+    c = end;
+  }
+  return order;
+}
+
+}  // namespace
+
+std::vector<int> poissonDiskSample(const std::vector<Vec3>& input, int target, double area, unsigned seed) {
+  const int m = static_cast<int>(input.size());
+  if (target >= m) return eliminateSamples(input, target, 1.0, seed);  // keeps all
+  // Calibrate the radius over a few passes: with 3 candidates per particle the kept
+  // count scales about as r^-1.4 (measured on the bunny), not r^-2 (saturation).
+  const double aim = (1.0 + kSurplus) * target;
+  double r = kRadiusGuess * std::sqrt(area / aim), cell = 0.0;
+  CellSortedPoints sorted;
+  std::unique_ptr<PointGrid> grid;
+  std::vector<int> order, best;
+  for (int pass = 0; pass < kMaxPasses; ++pass) {
+    if (2.0 * r > cell) {  // (re)build with room for later, larger radii
+      cell = 2.6 * r;
+      sorted = sortIntoCells(input, cell);
+      grid = std::make_unique<PointGrid>(sorted.points, cell);
+      order = throwingOrder(*grid, sorted.original, seed);
+    }
+    std::vector<int> kept = throwDarts(sorted.points, order, *grid, r);
+    for (int& k : kept) k = sorted.original[k];
+    const double n = double(kept.size());
+    if (better(kept, best, target)) best = std::move(kept);
+    if (n >= target && n <= (1.0 + 2.0 * kSurplus) * target) break;
+    r *= std::pow(n / aim, 1.0 / 1.4);
   }
   // Trim the surplus with weighted elimination at the Poisson spacing of `target`.
   std::vector<Vec3> bestPts(best.size());
-  for (size_t k = 0; k < best.size(); ++k) bestPts[k] = pts[best[k]];
+  for (size_t k = 0; k < best.size(); ++k) bestPts[k] = input[best[k]];
   const std::vector<int> trimmed = eliminateSamples(bestPts, target, poissonSpacing(area, target), seed);
   std::vector<int> out(trimmed.size());
   for (size_t k = 0; k < trimmed.size(); ++k) out[k] = best[trimmed[k]];

@@ -56,6 +56,10 @@ class PointGrid {
   // Point indices in cell (Morton) order: a good order to process queries in.
   const std::vector<int>& order() const { return order_; }
   double cell() const { return cell_; }
+  // Non-empty cells in Morton order: key and the range [cellBegin(c), cellBegin(c+1)) of order().
+  int cellCount() const { return static_cast<int>(cellKeys_.size()); }
+  std::uint64_t cellKey(int c) const { return cellKeys_[c]; }
+  int cellBegin(int c) const { return cellStart_[c]; }
 
   // Calls f(j) for every point j in the 2 x 2 x 2 cells nearest q: they hold every
   // point within cell / 2 of q.
@@ -107,15 +111,17 @@ class PointGrid {
 
   void build() {
     const size_t n = points_.size();
-    std::vector<std::uint64_t> keys(n);
-    for (size_t i = 0; i < n; ++i) keys[i] = keyOf(points_[i]);
+    std::vector<std::pair<std::uint64_t, int>> keyed(n);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < static_cast<long>(n); ++i) keyed[i] = {keyOf(points_[i]), static_cast<int>(i)};
+    if (!std::is_sorted(keyed.begin(), keyed.end())) std::sort(keyed.begin(), keyed.end());
     order_.resize(n);
-    std::iota(order_.begin(), order_.end(), 0);
-    std::sort(order_.begin(), order_.end(), [&](int a, int b) { return keys[a] < keys[b] || (keys[a] == keys[b] && a < b); });
+    std::vector<std::uint64_t> keys(n);
+    for (size_t i = 0; i < n; ++i) order_[i] = keyed[i].second, keys[i] = keyed[i].first;
     // Cells: runs of equal keys; an open-addressing table from key to cell.
     for (size_t i = 0; i < n; ++i)
-      if (i == 0 || keys[order_[i]] != keys[order_[i - 1]]) {
-        cellKeys_.push_back(keys[order_[i]]);
+      if (i == 0 || keys[i] != keys[i - 1]) {
+        cellKeys_.push_back(keys[i]);
         cellStart_.push_back(static_cast<int>(i));
       }
     cellStart_.push_back(static_cast<int>(n));
@@ -147,5 +153,21 @@ class PointGrid {
   std::vector<int> table_;
   size_t mask_ = 0;
 };
+
+// Points copied into the Morton order of their cells (`cell` model units):
+// points[k] = input[original[k]]. A PointGrid over them then walks memory in order.
+struct CellSortedPoints {
+  std::vector<Vec3> points;
+  std::vector<int> original;
+};
+
+inline CellSortedPoints sortIntoCells(const std::vector<Vec3>& input, double cell) {
+  CellSortedPoints out;
+  const PointGrid grid(input, cell);
+  out.original = grid.order();
+  out.points.resize(input.size());
+  for (size_t k = 0; k < input.size(); ++k) out.points[k] = input[out.original[k]];
+  return out;
+}
 
 }  // namespace hatch::detail

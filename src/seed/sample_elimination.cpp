@@ -65,14 +65,17 @@ class EliminationHeap {
 
 }  // namespace
 
-std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, double radius, unsigned seed) {
-  const int m = static_cast<int>(points.size());
+std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, double radius, unsigned seed) {
+  const int m = static_cast<int>(input.size());
   std::vector<int> kept;
   if (target >= m) {
     kept.resize(m);
     for (int i = 0; i < m; ++i) kept[i] = i;
     return kept;
   }
+  // Work on a copy in cell order (neighbours close in memory); ties by original index.
+  const CellSortedPoints sorted = sortIntoCells(input, radius);
+  const std::vector<Vec3>& points = sorted.points;
   const PointGrid grid(points, radius);
   const double r2 = radius * radius;
   auto weight = [&](double d2) {  // eq. 1, (1 - d / radius)^alpha with alpha = 8
@@ -81,10 +84,8 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, d
   };
   // Initial weights: every neighbour within radius (each point writes its own slot).
   std::vector<double> w(m, 0.0);
-  const std::vector<int>& order = grid.order();
 #pragma omp parallel for schedule(static)
-  for (int k = 0; k < m; ++k) {
-    const int i = order[k];
+  for (int i = 0; i < m; ++i) {
     double sum = 0.0;
     grid.forEachNear(points[i], 1, [&](int j) {
       const double d2 = (points[j] - points[i]).squaredNorm();
@@ -93,7 +94,7 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, d
     w[i] = sum;
   }
   std::vector<std::uint64_t> tie(m);
-  for (int i = 0; i < m; ++i) tie[i] = splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(i));
+  for (int i = 0; i < m; ++i) tie[i] = splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(sorted.original[i]));
   // Eliminate the heaviest point until `target` remain; its neighbours get lighter.
   EliminationHeap heap(w, tie);
   std::vector<char> alive(m, 1);
@@ -111,36 +112,9 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, d
     });
   }
   for (int i = 0; i < m; ++i)
-    if (alive[i]) kept.push_back(i);
+    if (alive[i]) kept.push_back(sorted.original[i]);
+  std::sort(kept.begin(), kept.end());
   return kept;
-}
-
-std::vector<int> nearestKept(const std::vector<Vec3>& points, const std::vector<int>& kept, double radius) {
-  std::vector<int> owner(points.size(), -1);
-  if (kept.empty()) return owner;
-  std::vector<Vec3> keptPts(kept.size());
-  for (size_t k = 0; k < kept.size(); ++k) keptPts[k] = points[kept[k]];
-  const PointGrid grid(keptPts, radius);
-  const double cell = grid.cell();
-#pragma omp parallel for schedule(dynamic, 1024)
-  for (long i = 0; i < static_cast<long>(points.size()); ++i) {
-    const Vec3& q = points[i];
-    double best = std::numeric_limits<double>::infinity();
-    int bestK = -1;
-    // The cube of k cells around q holds every kept point within k x cell: stop once
-    // the best found is that close (k = 1 almost always).
-    for (int k = 1;; ++k) {
-      best = std::numeric_limits<double>::infinity();
-      bestK = -1;
-      grid.forEachNear(q, k, [&](int j) {
-        const double d2 = (keptPts[j] - q).squaredNorm();
-        if (d2 < best || (d2 == best && j < bestK)) best = d2, bestK = j;
-      });
-      if (bestK >= 0 && best <= double(k) * cell * double(k) * cell) break;
-    }
-    owner[i] = bestK;
-  }
-  return owner;
 }
 
 }  // namespace hatch::detail

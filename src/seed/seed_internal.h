@@ -37,9 +37,4 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed);
 // `area` is the sampled surface's area (model units^2).
 std::vector<int> poissonDiskSample(const std::vector<Vec3>& points, int target, double area, unsigned seed);
 
-// For every point, the position in `kept` (indices into points) of the nearest kept
-// point (Euclidean; ties: lowest position). `radius` is the grid cell (about the
-// kept points' spacing). Empty `kept` gives all -1.
-std::vector<int> nearestKept(const std::vector<Vec3>& points, const std::vector<int>& kept, double radius);
-
 }  // namespace hatch::detail
