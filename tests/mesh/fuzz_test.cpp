@@ -8,11 +8,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <sstream>
 
 #include "hatch/core/error.h"
 #include "hatch/mesh/load.h"
 #include "mesh_files.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 
 namespace hatch::test {
 namespace {
@@ -75,16 +76,17 @@ int caseCount() {
 
 // A textured OBJ (v/vt/vn references, groups, comments).
 std::string texturedObj(const TriangleSoup& s) {
-  std::string o = "mtllib m.mtl\no fixture\n";
-  for (const Vec3& p : s.positions) o += "v " + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + "\n";
-  for (size_t i = 0; i < 8; ++i) o += "vt 0." + std::to_string(i) + " 0.5\nvn 0 0 1\n";
-  o += "g g1\nusemtl a\ns 1\n";
+  std::ostringstream o;
+  o << "mtllib m.mtl\no fixture\n";
+  for (const Vec3& p : s.positions) o << "v " << num(p.x()) << " " << num(p.y()) << " " << num(p.z()) << "\n";
+  for (size_t i = 0; i < 8; ++i) o << "vt 0." << i << " 0.5\nvn 0 0 1\n";
+  o << "g g1\nusemtl a\ns 1\n";
   for (size_t t = 0; t < s.triangles.size(); ++t) {
-    o += "f";
-    for (int v : s.triangles[t]) o += " " + std::to_string(v + 1) + "/" + std::to_string(1 + (t + v) % 8) + "/" + std::to_string(1 + t % 8);
-    o += "\n";
+    o << "f";
+    for (int v : s.triangles[t]) o << " " << v + 1 << "/" << 1 + (t + v) % 8 << "/" << 1 + t % 8;
+    o << "\n";
   }
-  return o;
+  return o.str();
 }
 
 // A PLY with properties and elements OpenMesh's own reader mishandles.
@@ -117,14 +119,15 @@ TEST_F(Fuzz, PlyBinaryBigEndian) { checkMutants("m.ply", plyBinaryBytes(mesh_.po
 TEST_F(Fuzz, StlAscii) { checkMutants("m.stl", stlAsciiText(mesh_), kCases, 6); }
 TEST_F(Fuzz, ObjTextured) { checkMutants("t.obj", texturedObj(mesh_), kCases, 8); }
 TEST_F(Fuzz, OffWithColours) {
-  std::string off = "COFF\n# colours\n" + std::to_string(mesh_.positions.size()) + " " + std::to_string(faces_.size()) + " 0\n";
-  for (const Vec3& p : mesh_.positions) off += num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + " 255 0 0 255\n";
+  std::ostringstream off;
+  off << "COFF\n# colours\n" << mesh_.positions.size() << " " << faces_.size() << " 0\n";
+  for (const Vec3& p : mesh_.positions) off << num(p.x()) << " " << num(p.y()) << " " << num(p.z()) << " 255 0 0 255\n";
   for (const auto& f : faces_) {
-    off += std::to_string(f.size());
-    for (int v : f) off += " " + std::to_string(v);
-    off += " 0.5 0.5 0.5\n";
+    off << f.size();
+    for (int v : f) off << " " << v;
+    off << " 0.5 0.5 0.5\n";
   }
-  checkMutants("c.off", off, kCases, 9);
+  checkMutants("c.off", off.str(), kCases, 9);
 }
 TEST_F(Fuzz, PlyRich) { checkMutants("r.ply", richPly(mesh_), kCases, 10); }
 TEST_F(Fuzz, StlBinary) { checkMutants("m.stl", stlBinaryBytes(mesh_), kCases, 7); }

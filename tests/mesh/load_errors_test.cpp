@@ -9,7 +9,7 @@
 #include "hatch/core/error.h"
 #include "hatch/mesh/load.h"
 #include "mesh_files.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 
 namespace hatch::test {
 namespace {

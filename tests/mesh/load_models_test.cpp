@@ -11,7 +11,7 @@
 
 #include "hatch/mesh/load.h"
 #include "mesh_files.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 
 namespace hatch::test {
 namespace {

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hatch/mesh/weld.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 
 namespace hatch::test {
 namespace {
