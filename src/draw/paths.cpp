@@ -1,4 +1,4 @@
-// Plotter path optimisation: merge, drop, order (greedy nearest endpoint + 2-opt).
+// Plotter path optimisation: merge, drop, order (greedy nearest endpoint, 2-opt, Or-opt).
 // Stroke i owns endpoint ids 2i (its first point) and 2i+1 (its last point).
 #include "hatch/draw/paths.h"
 
@@ -39,9 +39,9 @@ struct Piece {
 
 // Follows the chain from endpoint `from` (an endpoint id whose stroke is already
 // taken), taking the nearest live endpoint within tolerance each time.
-std::vector<Piece> followChain(PointIndex& index, const std::vector<Stroke>& strokes, int from, double tol2,
-                               bool forward) {
-  std::vector<Piece> pieces;
+void followChain(PointIndex& index, const std::vector<Stroke>& strokes, int from, double tol2, bool forward,
+                 std::vector<Piece>& pieces) {
+  pieces.clear();
   Vec2 at = index.point(from);
   for (;;) {
     const int hit = index.nearest(at, tol2);
@@ -56,7 +56,6 @@ std::vector<Piece> followChain(PointIndex& index, const std::vector<Stroke>& str
     const Stroke& s = strokes[static_cast<size_t>(t)];
     at = hitEnd ? s.points.front() : s.points.back();
   }
-  return pieces;
 }
 
 Stroke joinPieces(std::vector<Stroke>& strokes, const std::vector<Piece>& chain, double layerWidth) {
@@ -106,6 +105,19 @@ void closeIfLoop(Stroke& s, double tol) {
 
 bool isClosed(const Stroke& s) { return s.points.size() >= 4 && s.points.front() == s.points.back(); }
 
+// partner[e]: another stroke's endpoint lies within tol of endpoint e. Queried in
+// tree order (cache-friendly); strokes without partners skip the merge queries,
+// which would otherwise run in input (random) order.
+std::vector<char> partnerFlags(const PointIndex& index, double tol2) {
+  std::vector<char> partner(index.size(), 0);
+  for (const int e : index.treeOrder()) {
+    int near[3];
+    const int found = index.kNearest(index.point(e), 3, near, tol2);
+    for (int i = 0; i < found; ++i) partner[static_cast<size_t>(e)] |= (near[i] / 2 != e / 2) ? 1 : 0;
+  }
+  return partner;
+}
+
 // Step 1: chains of strokes whose endpoints meet within `tol` become one stroke.
 // Chains are grown in input order (the first untaken stroke seeds the next chain).
 // Consumes ep.index; sets ep.ofStroke for the merged strokes.
@@ -113,15 +125,19 @@ std::vector<Stroke> mergeStrokes(std::vector<Stroke> strokes, Endpoints& ep, dou
   if (tol < 0) return strokes;
   PointIndex& index = ep.index;
   const double tol2 = tol * tol;
+  const std::vector<char> partner = partnerFlags(index, tol2);
   std::vector<Stroke> merged;
+  std::vector<Piece> after, before, chain;  // reused: no allocation per stroke
   ep.ofStroke.clear();
   for (size_t s = 0; s < strokes.size(); ++s) {
     if (!index.isLive(static_cast<int>(2 * s))) continue;
     index.remove(static_cast<int>(2 * s));
     index.remove(static_cast<int>(2 * s + 1));
-    const std::vector<Piece> after = followChain(index, strokes, static_cast<int>(2 * s + 1), tol2, true);
-    const std::vector<Piece> before = followChain(index, strokes, static_cast<int>(2 * s), tol2, false);
-    std::vector<Piece> chain(before.rbegin(), before.rend());
+    after.clear();
+    before.clear();
+    if (partner[2 * s + 1]) followChain(index, strokes, static_cast<int>(2 * s + 1), tol2, true, after);
+    if (partner[2 * s]) followChain(index, strokes, static_cast<int>(2 * s), tol2, false, before);
+    chain.assign(before.rbegin(), before.rend());
     chain.push_back({static_cast<int>(s), false});
     chain.insert(chain.end(), after.begin(), after.end());
     const Piece& first = chain.front();
@@ -256,9 +272,94 @@ bool improvePass(Tour& tour, const Candidates& cand) {
   return improved;
 }
 
+// Or-opt: moves the run of positions i..j (1-3 strokes) to before position q,
+// reversed or not. Positions between shift by the run's length; O(|q - i|).
+void moveRun(Tour& tour, int i, int j, int q, bool reversed) {
+  const auto begin = [&](auto& v) { return v.begin(); };
+  int lo, hi;
+  if (q < i) {  // [q, i) shifts right
+    std::rotate(begin(tour.stroke) + q, begin(tour.stroke) + i, begin(tour.stroke) + j + 1);
+    std::rotate(begin(tour.rev) + q, begin(tour.rev) + i, begin(tour.rev) + j + 1);
+    lo = q;
+    hi = q + (j - i);
+  } else {  // (j, q) shifts left
+    std::rotate(begin(tour.stroke) + i, begin(tour.stroke) + j + 1, begin(tour.stroke) + q);
+    std::rotate(begin(tour.rev) + i, begin(tour.rev) + j + 1, begin(tour.rev) + q);
+    lo = q - 1 - (j - i);
+    hi = q - 1;
+  }
+  if (reversed) tour.reverseSpan(lo, hi);
+  for (int k = std::min(lo, i); k <= std::max(hi, j); ++k)
+    tour.pos[static_cast<size_t>(tour.stroke[static_cast<size_t>(k)])] = k;
+}
+
+// Travel added by putting the run i..j (reversed or not) between q-1 and q.
+double insertionCost(const Tour& tour, int i, int j, int q, bool reversed) {
+  const Vec2 before = q > 0 ? tour.end(q - 1) : Vec2::Zero();
+  const Vec2& first = reversed ? tour.end(j) : tour.start(i);
+  const Vec2& last = reversed ? tour.start(i) : tour.end(j);
+  double cost = (before - first).norm();
+  if (q < tour.size()) cost += (last - tour.start(q)).norm() - (before - tour.start(q)).norm();
+  return cost;
+}
+
+// Travel saved by taking the run i..j out.
+double removalGain(const Tour& tour, int i, int j) {
+  const Vec2 before = i > 0 ? tour.end(i - 1) : Vec2::Zero();
+  double gain = (before - tour.start(i)).norm();
+  if (j + 1 < tour.size()) gain += (tour.end(j) - tour.start(j + 1)).norm() - (before - tour.start(j + 1)).norm();
+  return gain;
+}
+
+// One Or-opt pass: each run of 1-3 strokes may move next to a stroke whose endpoint
+// is among the candidates of the run's ends.
+bool orOptPass(Tour& tour, const Candidates& cand) {
+  constexpr int kMaxShift = 5000;
+  constexpr double kMinGain = 1e-9;
+  const int n = tour.size();
+  bool improved = false;
+  for (int i = 0; i < n; ++i) {
+    for (int len = 1; len <= 3 && i + len <= n; ++len) {
+      const int j = i + len - 1;
+      const double gain = removalGain(tour, i, j);
+      int bestQ = -1;
+      bool bestRev = false;
+      double bestDelta = kMinGain;
+      for (const int from : {tour.startId(i), tour.endId(j)}) {
+        const int* near = cand.of(from);
+        for (int c = 0; c < cand.k && near[c] >= 0; ++c) {
+          const int m = tour.pos[static_cast<size_t>(near[c] / 2)];
+          if (m >= i && m <= j) continue;
+          // Next to m: after it if near[c] is its end, before it if its start
+          const int q = tour.endId(m) == near[c] ? m + 1 : m;
+          if (q >= i && q <= j + 1) continue;
+          if (std::abs(q - i) > kMaxShift) continue;
+          // The run's end touching m decides the direction
+          const bool rev = (from == tour.startId(i)) == (q == m);
+          const double delta = gain - insertionCost(tour, i, j, q, rev);
+          if (delta > bestDelta) {
+            bestDelta = delta;
+            bestQ = q;
+            bestRev = rev;
+          }
+        }
+      }
+      if (bestQ >= 0) {
+        moveRun(tour, i, j, bestQ, bestRev);
+        improved = true;
+        break;
+      }
+    }
+  }
+  return improved;
+}
+
 void improve(Tour& tour, const Candidates& cand, int passes) {
-  for (int pass = 0; pass < passes; ++pass)
-    if (!improvePass(tour, cand)) break;
+  for (int pass = 0; pass < passes; ++pass) {
+    const bool twoOpt = improvePass(tour, cand);
+    const bool orOpt = orOptPass(tour, cand);
+    if (!twoOpt && !orOpt) break;
+  }
 }
 
 // The strokes in their given order and direction.

@@ -9,12 +9,12 @@ constexpr int kLeafSize = 8;
 }
 
 PointIndex::PointIndex(const std::vector<Vec2>& points)
-    : points_(points), leafOf_(points.size(), -1), live_(points.size(), 1) {
+    : points_(points), slotOf_(points.size(), -1), leafOf_(points.size(), -1) {
   entries_.reserve(points_.size());
   Cell all{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
            {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
   for (size_t i = 0; i < points_.size(); ++i) {
-    entries_.push_back({points_[i], static_cast<int>(i)});
+    entries_.push_back({points_[i], static_cast<int>(i), 1});
     for (int a = 0; a < 2; ++a) {
       all.lo[a] = std::min(all.lo[a], points_[i][a]);
       all.hi[a] = std::max(all.hi[a], points_[i][a]);
@@ -23,6 +23,9 @@ PointIndex::PointIndex(const std::vector<Vec2>& points)
   if (!points_.empty()) {
     nodes_.reserve(4 * points_.size() / kLeafSize + 4);
     build(0, static_cast<int>(points_.size()), -1, all);
+    for (size_t i = 0; i < entries_.size(); ++i) slotOf_[static_cast<size_t>(entries_[i].id)] = static_cast<int>(i);
+    live_.resize(nodes_.size());
+    for (size_t n = 0; n < nodes_.size(); ++n) live_[n] = nodes_[n].end - nodes_[n].begin;
   }
 }
 
@@ -35,7 +38,6 @@ int PointIndex::build(int begin, int end, int parent, const Cell& cell) {
   node.begin = begin;
   node.end = end;
   node.parent = parent;
-  node.live = end - begin;
   if (end - begin <= kLeafSize) {
     node.lo[0] = node.lo[1] = std::numeric_limits<double>::infinity();
     node.hi[0] = node.hi[1] = -std::numeric_limits<double>::infinity();
@@ -74,17 +76,17 @@ int PointIndex::build(int begin, int end, int parent, const Cell& cell) {
 }
 
 void PointIndex::setLive(const std::vector<char>& live) {
-  live_ = live;
-  live_.resize(points_.size(), 0);
+  for (Entry& e : entries_) e.live = static_cast<size_t>(e.id) < live.size() && live[static_cast<size_t>(e.id)] ? 1 : 0;
   // Children are created after their parent: a reverse sweep sees children first
   for (size_t n = nodes_.size(); n-- > 0;) {
-    Node& node = nodes_[n];
-    node.live = 0;
+    const Node& node = nodes_[n];
+    int count = 0;
     if (node.left < 0) {
-      for (int i = node.begin; i < node.end; ++i) node.live += live_[static_cast<size_t>(entries_[static_cast<size_t>(i)].id)] != 0;
+      for (int i = node.begin; i < node.end; ++i) count += entries_[static_cast<size_t>(i)].live;
     } else {
-      node.live = nodes_[static_cast<size_t>(node.left)].live + nodes_[static_cast<size_t>(node.right)].live;
+      count = live_[static_cast<size_t>(node.left)] + live_[static_cast<size_t>(node.right)];
     }
+    live_[n] = count;
   }
 }
 
@@ -96,10 +98,11 @@ std::vector<int> PointIndex::treeOrder() const {
 }
 
 void PointIndex::remove(int id) {
-  if (!live_[static_cast<size_t>(id)]) return;
-  live_[static_cast<size_t>(id)] = 0;
+  Entry& e = entries_[static_cast<size_t>(slotOf_[static_cast<size_t>(id)])];
+  if (!e.live) return;
+  e.live = 0;
   for (int n = leafOf_[static_cast<size_t>(id)]; n >= 0; n = nodes_[static_cast<size_t>(n)].parent)
-    --nodes_[static_cast<size_t>(n)].live;
+    --live_[static_cast<size_t>(n)];
 }
 
 double PointIndex::boxDist2(const Node& n, const Vec2& q) {
@@ -129,37 +132,37 @@ void PointIndex::search(int index, const Vec2& q, Best& best) const {
   if (node.left < 0) {
     for (int i = node.begin; i < node.end; ++i) {
       const Entry& e = entries_[static_cast<size_t>(i)];
-      if (live_[static_cast<size_t>(e.id)]) best.offer((e.p - q).squaredNorm(), e.id);
+      if (e.live) best.offer((e.p - q).squaredNorm(), e.id);
     }
     return;
   }
   // Nearer child first; skip children that are empty or farther than the current limit
   const Node& l = nodes_[static_cast<size_t>(node.left)];
   const Node& r = nodes_[static_cast<size_t>(node.right)];
-  const double dl = l.live > 0 ? boxDist2(l, q) : std::numeric_limits<double>::infinity();
-  const double dr = r.live > 0 ? boxDist2(r, q) : std::numeric_limits<double>::infinity();
+  const int liveL = live_[static_cast<size_t>(node.left)], liveR = live_[static_cast<size_t>(node.right)];
+  const double dl = liveL > 0 ? boxDist2(l, q) : std::numeric_limits<double>::infinity();
+  const double dr = liveR > 0 ? boxDist2(r, q) : std::numeric_limits<double>::infinity();
   const bool leftFirst = dl <= dr;
   const int first = leftFirst ? node.left : node.right, second = leftFirst ? node.right : node.left;
   const double d1 = leftFirst ? dl : dr, d2 = leftFirst ? dr : dl;
-  const Node& n1 = nodes_[static_cast<size_t>(first)];
-  const Node& n2 = nodes_[static_cast<size_t>(second)];
-  if (n1.live > 0 && d1 <= best.limit()) search(first, q, best);
-  if (n2.live > 0 && d2 <= best.limit()) search(second, q, best);
+  const bool live1 = (leftFirst ? liveL : liveR) > 0, live2 = (leftFirst ? liveR : liveL) > 0;
+  if (live1 && d1 <= best.limit()) search(first, q, best);
+  if (live2 && d2 <= best.limit()) search(second, q, best);
 }
 
 int PointIndex::nearest(const Vec2& q, double maxDist2) const {
-  if (nodes_.empty() || nodes_[0].live == 0) return -1;
+  if (liveCount() == 0) return -1;
   Best best;
   best.bound = maxDist2;
   search(0, q, best);
   return best.count == 0 ? -1 : best.id[0];
 }
 
-int PointIndex::kNearest(const Vec2& q, int k, int* out) const {
-  if (nodes_.empty() || nodes_[0].live == 0 || k <= 0) return 0;
+int PointIndex::kNearest(const Vec2& q, int k, int* out, double maxDist2) const {
+  if (liveCount() == 0 || k <= 0) return 0;
   Best best;
   best.k = std::min(k, kMaxK);
-  best.bound = std::numeric_limits<double>::infinity();
+  best.bound = maxDist2;
   search(0, q, best);
   std::copy(best.id, best.id + best.count, out);
   return best.count;

@@ -23,8 +23,8 @@ class PointIndex {
   explicit PointIndex(const std::vector<Vec2>& points);
 
   size_t size() const { return points_.size(); }
-  size_t liveCount() const { return nodes_.empty() ? 0 : static_cast<size_t>(nodes_[0].live); }
-  bool isLive(int id) const { return live_[static_cast<size_t>(id)] != 0; }
+  size_t liveCount() const { return live_.empty() ? 0 : static_cast<size_t>(live_[0]); }
+  bool isLive(int id) const { return entries_[static_cast<size_t>(slotOf_[static_cast<size_t>(id)])].live != 0; }
   const Vec2& point(int id) const { return points_[static_cast<size_t>(id)]; }
   // All ids in leaf order: consecutive ids are spatially close (good query order).
   std::vector<int> treeOrder() const;
@@ -37,20 +37,21 @@ class PointIndex {
   // The nearest live point with squared distance <= maxDist2, or -1.
   int nearest(const Vec2& q, double maxDist2 = std::numeric_limits<double>::infinity()) const;
 
-  // Up to k (<= kMaxK) nearest live points written to out, nearest first (ties:
-  // smaller id first); returns how many.
-  int kNearest(const Vec2& q, int k, int* out) const;
+  // Up to k (<= kMaxK) nearest live points with squared distance <= maxDist2,
+  // written to out, nearest first (ties: smaller id first); returns how many.
+  int kNearest(const Vec2& q, int k, int* out,
+               double maxDist2 = std::numeric_limits<double>::infinity()) const;
 
  private:
   struct Entry {
     Vec2 p;
     int id;
+    int live;  // 1 until removed
   };
   struct Node {
     double lo[2], hi[2];     // bounding box of the node's points
     int begin = 0, end = 0;  // range in entries_
     int left = -1, right = -1, parent = -1;
-    int live = 0;            // live points in the subtree
   };
   struct Best {  // sorted (distance, id) candidates, at most k
     double d2[kMaxK];
@@ -70,9 +71,10 @@ class PointIndex {
 
   std::vector<Vec2> points_;   // by id
   std::vector<Entry> entries_; // grouped by leaf
+  std::vector<int> slotOf_;    // point id -> index in entries_
   std::vector<int> leafOf_;    // point id -> leaf node
-  std::vector<char> live_;
   std::vector<Node> nodes_;
+  std::vector<int> live_;      // node -> live points in its subtree (apart: cache-friendly)
 };
 
 }  // namespace hatch::detail

@@ -282,7 +282,20 @@ TEST(Paths, OrderingIsAPermutationWithReversalAndDeterministic) {
   std::sort(out.begin(), out.end());
   EXPECT_EQ(in, out);
   const PathStats before = measurePaths(layer), after = measurePaths(a);
-  std::printf("[ paths ] 3000 random strokes: travel %.1f -> %.1f\n", before.travel, after.travel);
+  // More improvement passes never travel more (each 2-opt / Or-opt move is a gain)
+  double previous = before.travel;
+  std::printf("[ paths ] 3000 random strokes: travel %.1f", before.travel);
+  for (const int passes : {0, 1, 2, 4, 8}) {
+    Layer c = layer;
+    PathParams p = params;
+    p.improvePasses = passes;
+    optimizePaths(c, p);
+    const double travel = measurePaths(c).travel;
+    std::printf(" -> %.1f (%d passes)", travel, passes);
+    EXPECT_LE(travel, previous + 1e-9) << passes << " passes";
+    previous = travel;
+  }
+  std::printf("\n");
   EXPECT_LT(after.travel, 0.1 * before.travel);
 }
 
@@ -324,12 +337,21 @@ TEST(Paths, HundredThousandStrokesOrderWellUnderASecond) {
     layer.strokes.push_back(line(a, a + len(rng) * Vec2(std::cos(t), std::sin(t))));
   }
   const PathStats before = measurePaths(layer);
-  // CPU time of this (single-threaded) call: the build machine is shared, wall time is noisy
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::clock_t c0 = std::clock();
-  optimizePaths(layer, PathParams{});
-  const double seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // CPU time of this single-threaded call, best of three: the build machine is
+  // shared (load 7 on 2 cores while measured), which inflates even CPU time
+  double seconds = 1e9, wall = 1e9;
+  Layer optimised;
+  for (int run = 0; run < 3; ++run) {
+    Layer copy = layer;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t c0 = std::clock();
+    optimizePaths(copy, PathParams{});
+    seconds = std::min(seconds, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+    wall = std::min(wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (run > 0) ASSERT_EQ(copy.strokes.size(), optimised.strokes.size());
+    optimised = std::move(copy);
+  }
+  layer = std::move(optimised);
   const PathStats after = measurePaths(layer);
   std::printf("[ paths ] 100k strokes: %.3f s CPU (%.3f s wall), strokes %zu -> %zu, travel %.0f -> %.0f, ink %.1f -> %.1f\n",
               seconds, wall, before.strokes, after.strokes, before.travel, after.travel, before.ink, after.ink);

@@ -17,7 +17,7 @@ struct PathParams {
   double mergeTolerance = 0.05;  // drawing units: endpoints closer than this are joined
   double minLength = 0.0;        // drawing units: shorter strokes are dropped
   bool order = true;
-  int improvePasses = 3;         // 2-opt passes after the greedy order (0: greedy only)
+  int improvePasses = 2;         // 2-opt + Or-opt passes after the greedy order (0: greedy only)
 };
 
 // Count, ink and travel of the strokes in their current order (empty layer: all zero).
@@ -32,7 +32,9 @@ PathStats measurePaths(const Layer& layer);
 //     a chain whose own ends meet within tolerance is closed exactly (a loop).
 //  2. drop: strokes with fewer than two points or shorter than minLength go.
 //  3. order (if params.order): greedy nearest endpoint from (0,0), strokes reversed
-//     when their end is nearer, then `improvePasses` 2-opt passes (segment reversal);
+//     when their end is nearer, then `improvePasses` passes of 2-opt (segment
+//     reversal) and Or-opt (moving runs of 1-3 strokes, possibly reversed), both
+//     over the 6 nearest endpoints of each endpoint (kd-tree);
 //     if the given order (after merging, also 2-opt improved) travels less, it is kept,
 //     then each closed stroke (first point == last) is rotated to start at the vertex
 //     that makes the jumps into and out of it shortest.
