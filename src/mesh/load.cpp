@@ -40,7 +40,9 @@ std::string readFile(const std::string& path) {
   if (!fs::is_regular_file(st)) failInput(path, "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) failInput(path, std::string("cannot be read (") + std::strerror(errno) + ")");
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) bytes.append(buffer, static_cast<size_t>(in.gcount()));
   if (in.bad()) failInput(path, std::string("read error (") + std::strerror(errno) + ")");
   return bytes;
 }

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
 #include <cstring>
 
 #include "hatch/core/error.h"
@@ -147,6 +147,12 @@ PlyHeader parsePlyHeader(const std::string& path, std::string_view bytes) {
   return h;
 }
 
+// Appends `value` as a native-order int32 (values are range-checked indices and list lengths).
+void appendInt32(std::string& out, double value) {
+  const std::int32_t v = static_cast<std::int32_t>(value);
+  out.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
 std::string recordName(const PlyElement& e, unsigned long long i) { return e.name + " " + std::to_string(i); }
 
 // ASCII body: one record per line, the exact number of values.
@@ -169,10 +175,10 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
       for (size_t q = 0; q < el.properties.size(); ++q) {
         const PlyProperty& prop = el.properties[q];
         long long n = 1;
-        if (prop.isList && (k >= t.size() || !parseInt(t[k++], n) || n < 0))
+        if (prop.isList && (k >= t.size() || !parseInt(t[k++], n) || n < 0 || n > static_cast<long long>(t.size() - k)))
           failInput(path, recordName(el, i) + ": bad list length for '" + prop.name + "'", ln);
         const bool isIndices = isFace && static_cast<int>(q) == h.indices;
-        if (isIndices) faces.append(std::to_string(n));
+        if (isIndices) appendInt32(faces, n);
         for (long long c = 0; c < n; ++c, ++k) {
           double value;
           if (k >= t.size()) failInput(path, recordName(el, i) + ": too few values", ln);
@@ -184,9 +190,8 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
           if (isIndices && (value < 0 || value >= static_cast<double>(nv) || value != std::floor(value)))
             failInput(path, "face " + std::to_string(i) + ": vertex index " + std::string(t[k]) + " out of range (" +
                                 std::to_string(nv) + " vertices)", ln);
-          if (isIndices) faces.append(" ").append(std::to_string(static_cast<long long>(value)));
+          if (isIndices) appendInt32(faces, value);
         }
-        if (isIndices) faces.append("\n");
       }
       if (k != t.size()) failInput(path, recordName(el, i) + ": expected " + std::to_string(k) + " values, found " + std::to_string(t.size()), ln);
       if (isVertex) scan.positions.push_back(p);
@@ -234,13 +239,13 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
         if (prop.isList) {
           if (bytes.size() - pos < typeSize(prop.countType)) truncated(path, bytes, el, i);
           n = readBinary(bytes, pos, prop.countType, big);
-          if (n < 0) failInput(path, recordName(el, i) + ": negative list length", 0, static_cast<std::int64_t>(pos));
+          if (n < 0 || n > INT32_MAX) failInput(path, recordName(el, i) + ": bad list length", 0, static_cast<std::int64_t>(pos));
           pos += typeSize(prop.countType);
         }
         const size_t size = typeSize(prop.type);
         if (static_cast<double>(bytes.size() - pos) < n * static_cast<double>(size)) truncated(path, bytes, el, i);
         const bool isIndices = isFace && static_cast<int>(q) == h.indices;
-        if (isIndices) faces.append(std::to_string(static_cast<long long>(n)));
+        if (isIndices) appendInt32(faces, n);
         for (size_t c = 0; c < static_cast<size_t>(n); ++c, pos += size) {
           if (!isVertex && !isIndices) continue;
           const double value = readBinary(bytes, pos, prop.type, big);
@@ -253,9 +258,8 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
             failInput(path, "face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(value)) +
                                 " out of range (" + std::to_string(h.elements[h.vertexElement].count) + " vertices)",
                       0, static_cast<std::int64_t>(pos));
-          if (isIndices) faces.append(" ").append(std::to_string(static_cast<long long>(value)));
+          if (isIndices) appendInt32(faces, value);
         }
-        if (isIndices) faces.append("\n");
       }
       if (isVertex) scan.positions.push_back(p);
     }
@@ -264,19 +268,22 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
 
 // OpenMesh 9's PLY reader misreads valid files (measured): face properties before
 // the index list, faces before vertices, list properties on vertices, uint index
-// lists, other elements. It reads this canonical ASCII copy instead: x y z per
-// vertex, then "k i0 .. ik-1" per face, in the file's order. (The coordinates are
-// only cross-checked; the loader keeps the scan's doubles.)
-std::string normalizedPly(const std::vector<Vec3>& positions, const std::string& faces) {
-  std::string out = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(positions.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(std::count(faces.begin(), faces.end(), '\n')) +
+// lists, other elements. It reads this canonical binary copy instead, in the
+// machine's byte order: float x y z per vertex, then int k, k int indices per face,
+// in the file's order. (The coordinates are only cross-checked; the loader keeps
+// the scan's doubles.)
+std::string normalizedPly(const std::vector<Vec3>& positions, size_t faceCount, const std::string& faces) {
+  std::string out = std::string("ply\nformat ") +
+                    (std::endian::native == std::endian::big ? "binary_big_endian" : "binary_little_endian") +
+                    " 1.0\nelement vertex " + std::to_string(positions.size()) +
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faceCount) +
                     "\nproperty list int int vertex_indices\nend_header\n";
-  char buf[96];
-  for (const Vec3& p : positions) {
-    std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", p.x(), p.y(), p.z());
-    out += buf;
-  }
+  out.reserve(out.size() + 12 * positions.size() + faces.size());
+  for (const Vec3& p : positions)
+    for (int k = 0; k < 3; ++k) {
+      const float f = static_cast<float>(p[k]);
+      out.append(reinterpret_cast<const char*>(&f), sizeof f);
+    }
   return out + faces;
 }
 
@@ -310,7 +317,7 @@ Scan scanPly(const std::string& path, std::string_view bytes) {
     requireText(path, bytes, "PLY");
     scanAsciiBody(path, bytes, h, scan, faces);
   }
-  scan.normalized = normalizedPly(scan.positions, faces);
+  scan.normalized = normalizedPly(scan.positions, scan.faces, faces);
   return scan;
 }
 
