@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -118,16 +119,45 @@ TEST(Atomic, FailedWriteNeverTruncatesTheExistingFile) {
   EXPECT_GT(readFile(path).size(), 1024u);
 }
 
+// Child-process exit codes of the read-only check
+enum : int { kThrewPermission = 0, kNoError = 10, kWrongError = 11, kSetuidFailed = 12 };
+
+int tryWriteReadOnly(const std::string& path) {
+  try {
+    writeFileAtomic(path, "new");
+  } catch (const Error& e) {
+    const bool ok = e.kind() == Error::Kind::Output && std::string(e.what()).find("ermission") != std::string::npos;
+    return ok ? kThrewPermission : kWrongError;
+  }
+  return kNoError;
+}
+
 TEST(Atomic, ReadOnlyDirectoryGivesAClearMessage) {
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root: permission bits do not stop writes";
   const std::string dir = test::tempDir("atomic-readonly");
-  writeFileAtomic(dir + "/existing.svg", "old");
-  ::chmod(dir.c_str(), 0555);
   const std::string path = dir + "/existing.svg";
-  const std::string msg = expectOutputError([&] { writeFileAtomic(path, "new"); }, path);
+  writeFileAtomic(path, "old");
+  ::chmod(dir.c_str(), 0555);
+  int code = -1;
+  if (::geteuid() != 0) {
+    code = tryWriteReadOnly(path);
+  } else {
+    // Root ignores permission bits: check as user "nobody" in a child process
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(kSetuidFailed);
+      ::_exit(tryWriteReadOnly(path));
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    code = WEXITSTATUS(status);
+  }
   ::chmod(dir.c_str(), 0755);
-  EXPECT_NE(msg.find("ermission"), std::string::npos) << msg;
+  if (code == kSetuidFailed) GTEST_SKIP() << "cannot drop root privileges here";
+  EXPECT_EQ(code, kThrewPermission) << "10: no error, 11: not Error(Output) mentioning the permission";
   EXPECT_EQ(readFile(path), "old");
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"existing.svg"});
 }
 
 }  // namespace
