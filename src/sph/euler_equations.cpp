@@ -7,6 +7,16 @@
 
 namespace hatch {
 
+namespace {
+
+// What a particle's neighbours read, packed into one cache-friendly record.
+struct Source {
+  Vec3 x, v;
+  double mass, volume, pOverRho2;  // m_j, m_j / rho_j, p_j / rho_j^2
+};
+
+}  // namespace
+
 void equationOfState(FluidState& s, double soundSpeed, double rho0) {
   const long n = static_cast<long>(s.size());
   const double c2 = soundSpeed * soundSpeed;
@@ -16,31 +26,33 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 }
 
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-                std::vector<double>& drhoDt, std::vector<Vec3>& accel) {
+                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW) {
   const long n = static_cast<long>(s.size());
   drhoDt.resize(n);
   accel.resize(n);
-  // Per-particle factors read by every neighbour: m_j / rho_j and p_j / rho_j^2.
-  std::vector<double> volume(n), pOverRho2(n);
+  pairW.resize(nb.index.size());
+  std::vector<Source> src(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i)
+    src[i] = {s.position[i], s.velocity[i], s.mass[i], s.mass[i] / s.density[i],
+              s.pressure[i] / (s.density[i] * s.density[i])};
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    volume[i] = s.mass[i] / s.density[i];
-    pOverRho2[i] = s.pressure[i] / (s.density[i] * s.density[i]);
-  }
-  const double support2 = kernel.support() * kernel.support();
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const Vec3 xi = s.position[i], vi = s.velocity[i], ni = s.normal[i];
+    const Source& a = src[i];
+    const Vec3 ni = s.normal[i];
     double divergence = 0.0;  // sum_j (v_i - v_j) . grad_i W_ij m_j / rho_j
     Vec3 pressureTerm = Vec3::Zero();
     for (long k = nb.offset[i]; k < nb.offset[i + 1]; ++k) {
-      const int j = nb.index[k];
-      const Vec3 xij = xi - s.position[j];
-      const double r2 = xij.squaredNorm();
-      if (r2 >= support2) continue;  // the list carries a skin
-      const Vec3 grad = tangentGradient(kernel, xij, std::sqrt(r2), ni);
-      divergence += (vi - s.velocity[j]).dot(grad) * volume[j];
-      pressureTerm += (s.mass[j] * (pOverRho2[i] + pOverRho2[j])) * grad;
+      // Branch-free: pairs in the skin beyond the support add exact zeros.
+      const Source& b = src[nb.index[k]];
+      const Vec3 xij = a.x - b.x;
+      const double r = std::sqrt(xij.squaredNorm());
+      pairW[k] = kernel.value(r);
+      // Tangent-plane gradient P_i (dW/dr x_ij / r) (SPH-NOTES); dW/dr(0) = 0.
+      Vec3 grad = (kernel.derivative(r) / std::max(r, 1e-300)) * xij;
+      grad -= grad.dot(ni) * ni;
+      divergence += (a.v - b.v).dot(grad) * b.volume;
+      pressureTerm += (b.mass * (a.pOverRho2 + b.pOverRho2)) * grad;
     }
     drhoDt[i] = s.density[i] * divergence;  // eq. (3)
     accel[i] = gravity - pressureTerm;      // eq. (2) with eq. (5) for (1/rho) grad p

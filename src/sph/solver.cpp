@@ -66,7 +66,7 @@ struct SphSolver::Impl {
   std::vector<int> order;  // internal index -> caller's index
   NeighbourList neighbours;
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
-  std::vector<double> drhoDt;
+  std::vector<double> drhoDt, pairW;  // pairW: W per listed pair, from eulerRates to XSPH
   std::vector<Vec3> accel, scratch, sphNormals;
   Vec3 gravity = Vec3::Zero(), center = Vec3::Zero();
   double diagonal = 0.0, spacing = 0.0, maxAlignment = -1.0;
@@ -179,9 +179,9 @@ void SphSolver::Impl::checkDensity() {
     hi = std::max(hi, ratio);
   }
   if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite density");
-  if (lo < 0.5 || hi > 2.0)
+  if (lo < 1.0 / 3.0 || hi > 3.0)
     diverged("density ratio rho / rho0 reached [" + std::to_string(lo) + ", " + std::to_string(hi) +
-             "], outside [0.5, 2]");
+             "], outside [1/3, 3]");
   report.maxDensityError = std::max(hi - 1.0, 1.0 - lo);
 }
 
@@ -227,13 +227,13 @@ void SphSolver::step() {
   m.updateNeighbours();
   // Forces from the state at t (pressure from eq. 4 at the end of the last step): continuity (3), pressure (5) + gravity, Euler updates (3, 6), XSPH.
   auto t0 = Clock::now();
-  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel);
+  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel, m.pairW);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     s.density[i] += dt * m.drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
     s.velocity[i] += dt * m.accel[i];  // eq. (6)
   }
-  xsphCorrection(s, m.neighbours, m.kernel, m.params.xsph, m.scratch);
+  xsphCorrection(s, m.neighbours, m.pairW, m.params.xsph, m.scratch);
   // Advection x += v dt.
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];

@@ -38,24 +38,18 @@ struct FluidState {
   size_t size() const { return position.size(); }
 };
 
-// Tangent-plane SPH gradient of W at particle i (SPH-NOTES: "project neighbour
-// offsets onto the particle's tangent plane"): P_i (dW/dr x_ij / r), P_i = I - n_i n_i^T.
-inline Vec3 tangentGradient(const Kernel& kernel, const Vec3& xij, double r, const Vec3& ni) {
-  if (r <= 0.0) return Vec3::Zero();
-  const Vec3 g = (kernel.derivative(r) / r) * xij;
-  return g - g.dot(ni) * ni;
-}
-
 // Eq. (4): p_i = c^2 (rho_i - rho0).
 void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
-// Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t.
+// Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t;
+// pairW[k] receives W(|x_ij|) for the k-th listed pair (reused by XSPH, same positions).
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-                std::vector<double>& drhoDt, std::vector<Vec3>& accel);
+                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW);
 
-// XSPH velocity correction (paper, after eq. 6) with epsilon `eps`; `scratch` is
-// resized to N and receives the corrected velocities before they are swapped in.
-void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double eps,
+// XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, from the pair
+// kernel values of eulerRates (positions unchanged since); `scratch` receives the
+// corrected velocities before they are swapped in.
+void xsphCorrection(FluidState& s, const NeighbourList& nb, const std::vector<double>& pairW, double eps,
                     std::vector<Vec3>& scratch);
 
 // Collision (paper section 4): each particle is put back at its closest point on

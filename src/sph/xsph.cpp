@@ -8,25 +8,32 @@
 
 namespace hatch {
 
-void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double eps,
+namespace {
+
+struct Source {
+  Vec3 v;
+  double mass, density;
+};
+
+}  // namespace
+
+void xsphCorrection(FluidState& s, const NeighbourList& nb, const std::vector<double>& pairW, double eps,
                     std::vector<Vec3>& scratch) {
   const long n = static_cast<long>(s.size());
-  scratch.resize(n);
   if (eps == 0.0) return;
-  const double support2 = kernel.support() * kernel.support();
+  scratch.resize(n);
+  std::vector<Source> src(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) src[i] = {s.velocity[i], s.mass[i], s.density[i]};
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    const Vec3 xi = s.position[i], vi = s.velocity[i];
-    const double rhoi = s.density[i];
+    const Source& a = src[i];
     Vec3 sum = Vec3::Zero();
     for (long k = nb.offset[i]; k < nb.offset[i + 1]; ++k) {
-      const int j = nb.index[k];
-      const double r2 = (xi - s.position[j]).squaredNorm();
-      if (r2 >= support2) continue;
-      const double w = kernel.value(std::sqrt(r2));
-      sum += (2.0 * s.mass[j] / (rhoi + s.density[j]) * w) * (s.velocity[j] - vi);
+      const Source& b = src[nb.index[k]];
+      sum += (2.0 * b.mass / (a.density + b.density) * pairW[k]) * (b.v - a.v);
     }
-    scratch[i] = vi + eps * sum;
+    scratch[i] = a.v + eps * sum;
   }
   s.velocity.swap(scratch);
 }

@@ -7,7 +7,7 @@
 
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/sph/kernel.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 #include "sph_fixtures.h"
 
 using namespace hatch;

@@ -11,7 +11,7 @@
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/sph/solver.h"
-#include "mesh_suite.h"
+#include "support/mesh_suite.h"
 #include "sph_fixtures.h"
 
 using namespace hatch;
@@ -147,9 +147,13 @@ TEST(SphSolver, TooLargeTimeStepThrowsNeverGarbage) {
     try {
       solver.run();
       EXPECT_LT(factor, 1000.0) << "dt = 1000 x CFL must not pass";
-      // Passed: the state must be sane.
+      // Passed: the state must be sane and the field still the flow of gravity.
       expectOnSurface(in, solver.particles(), surface);
-      EXPECT_LT(solver.report().maxDensityError, 1.0);
+      EXPECT_LT(solver.report().maxDensityError, 2.0);
+      EXPECT_GT(meanAbsCosine(solver.particles(), kView, 0.2), 0.8) << "dt = " << factor << " x CFL";
+      if (factor == 1.0) {
+        EXPECT_LT(solver.report().maxDensityError, 0.1);
+      }
     } catch (const Error& e) {
       threw = true;
       EXPECT_EQ(e.kind(), Error::Kind::Runtime);

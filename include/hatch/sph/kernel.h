@@ -16,6 +16,7 @@
 // Particles sample a 2D surface, so the default dimension is 2 (SPH-NOTES,
 // "Normalisation on a surface"): with mass = rho0 x area the Shepard sum is ~1.
 
+#include <algorithm>
 #include <cmath>
 
 #include "hatch/core/types.h"
@@ -34,33 +35,29 @@ class Kernel {
   // Radius beyond which W and dW/dr are exactly zero (2.5 h for M5, 2 h for Liu).
   double support() const { return support_; }
 
-  // W(r) for r >= 0; zero for r >= support().
+  // W(r) for r >= 0; zero for r >= support(). Branch-free (each piece clamped at zero),
+  // so the SPH loops stay free of unpredictable branches.
   double value(double r) const {
     const double q = r * invH_;
     if (type_ == KernelType::M5) {
-      if (q >= 2.5) return 0.0;
-      double a = 2.5 - q, w = a * a * a * a;
-      if (q < 1.5) { const double b = 1.5 - q; w -= 5.0 * b * b * b * b; }
-      if (q < 0.5) { const double c = 0.5 - q; w += 10.0 * c * c * c * c; }
-      return norm_ * w;
+      const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
+      const double a2 = a * a, b2 = b * b, c2 = c * c;
+      return norm_ * (a2 * a2 - 5.0 * (b2 * b2) + 10.0 * (c2 * c2));
     }
-    if (q >= 2.0) return 0.0;
-    const double q2 = q * q;
-    return norm_ * (2.0 / 3.0 - 9.0 / 8.0 * q2 + 19.0 / 24.0 * q2 * q - 5.0 / 32.0 * q2 * q2);
+    // (2/3 - 9/8 R^2 + 19/24 R^3 - 5/32 R^4) factored as (2-R)^2 (16 + 16R - 15R^2) / 96: exactly 0 at R = 2.
+    const double R = std::min(q, 2.0), t = 2.0 - R;
+    return norm_ * (t * t * (16.0 + R * (16.0 - 15.0 * R)) * (1.0 / 96.0));
   }
 
-  // dW/dr at r >= 0 (<= 0 inside the support for M5); zero for r >= support().
+  // dW/dr at r >= 0 (<= 0 inside the support for M5; 0 at r = 0); zero for r >= support().
   double derivative(double r) const {
     const double q = r * invH_;
     if (type_ == KernelType::M5) {
-      if (q >= 2.5) return 0.0;
-      double a = 2.5 - q, d = -4.0 * a * a * a;
-      if (q < 1.5) { const double b = 1.5 - q; d += 20.0 * b * b * b; }
-      if (q < 0.5) { const double c = 0.5 - q; d -= 40.0 * c * c * c; }
-      return norm_ * invH_ * d;
+      const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
+      return norm_ * invH_ * (-4.0 * (a * a * a) + 20.0 * (b * b * b) - 40.0 * (c * c * c));
     }
-    if (q >= 2.0) return 0.0;
-    return norm_ * invH_ * (-9.0 / 4.0 * q + 19.0 / 8.0 * q * q - 5.0 / 8.0 * q * q * q);
+    const double R = std::min(q, 2.0);
+    return norm_ * invH_ * (R * (-9.0 / 4.0 + R * (19.0 / 8.0 - 5.0 / 8.0 * R)));  // 0 at R = 2
   }
 
   // Gradient with respect to x_i of W(|x_ij|), x_ij = x_i - x_j: dW/dr x_ij / r

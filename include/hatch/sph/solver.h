@@ -17,8 +17,11 @@ enum class FieldSource { Sph, Projected, Curvature };
 
 struct SphParams {
   int steps = 20;               // solver steps (paper: "a few time steps")
-  double dt = -1.0;             // seconds; < 0: CFL, 0.25 h / c
+  double dt = -1.0;             // seconds; < 0: CFL, 0.25 h / c (and 0.25 sqrt(h / |g|) if c is given)
   double soundSpeed = -1.0;     // c, model units / s; < 0: 10 x the expected max speed
+                                // v_max = |g| steps dt; with the CFL dt: c = sqrt(2.5 |g| h steps),
+                                // so the run ends at Mach 0.1 whatever the model's scale
+                                // (|g| = 0: the bounding-box diagonal per s^2 stands in)
   double rho0 = 1.0;            // reference density
   double smoothing = 1.3;       // h / particle spacing
   double xsph = 0.5;            // XSPH epsilon
@@ -49,16 +52,25 @@ struct SphReport {
 
 class SphSolver {
  public:
-  // Takes the seeded particles; the surface must outlive the solver.
+  // Takes the seeded particles (positions, masses for rho0 = 1, spacing; velocities
+  // optional, zero if empty); the surface must outlive the solver. Particles are put
+  // on the surface (collision) and start at rest density rho0. h = params.smoothing x
+  // spacing (spacing <= 0: sqrt of the mean particle area). An empty set is allowed
+  // (steps do nothing). Throws Error(Usage) on invalid parameters or particle arrays.
   SphSolver(ParticleSet particles, const TriangleIndex& surface, const SphParams& params);
   ~SphSolver();
 
   // One explicit Euler step: continuity (3), EOS (4), pressure + gravity (5),
-  // velocity (6), XSPH, advection, collision. Throws Error(Runtime) on blow-up.
+  // velocity (6), XSPH, advection, collision. Throws Error(Runtime) on blow-up: NaN/Inf,
+  // rho / rho0 outside [1/3, 3], a particle moving more than h in a step or leaving the
+  // bounding box by more than half its diagonal. Sets report().sloshing when the mean
+  // cos(v_tan, projected gravity) falls below 0.5 after having exceeded 0.9.
   void step();
   // `params.steps` steps; calls `onStep(k)` after step k (1-based) if given.
   void run(const std::function<void(int)>& onStep = {});
 
+  // The current particles in the caller's order (the solver works in Morton order and
+  // scatters back lazily: do not call concurrently with step()). velocity is v_tan.
   const ParticleSet& particles() const;
   SphReport report() const;
 
@@ -68,9 +80,11 @@ class SphSolver {
 };
 
 // The honest baselines (no simulation): velocity replaced by the field.
-// Projected gravity g - (g.n) n at each particle.
+// Projected gravity g - (g.n_T) n_T at each particle (magnitude <= |gravityDirection|).
 void projectedGravityField(ParticleSet& particles, const Vec3& gravityDirection);
-// Principal curvature directions (max curvature) on the welded mesh; for manifold input.
+// Unit direction of the larger principal curvature (Rusinkiewicz 2004 per-vertex estimator on
+// the mesh welded at 1e-6 x diagonal), interpolated in the particle's triangle (particles
+// need triangle and normal). For manifold, consistently oriented input; zero where undefined.
 void curvatureField(ParticleSet& particles, const TriangleSoup& soup);
 
 }  // namespace hatch

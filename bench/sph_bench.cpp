@@ -1,0 +1,127 @@
+// Timings of the physics stages (scripts/bench.sh runs them and prints a table):
+// seeding, a full solver run (time per step split into neighbour search, forces and
+// collision), the neighbour search alone and one collision pass, at the sizes of the
+// paper's Table 1 (2,600 to 20,000 particles) and at 100k, 300k and 1M particles.
+// Counters: ms per step and per part, neighbour rebuilds, mean list length, peak RSS.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+
+#include "bench_fixtures.h"
+#include "hatch/sph/solver.h"
+#include "sph_internal.h"
+#ifdef HATCH_BENCH_HAVE_SEED
+#include "hatch/seed/seed.h"
+#endif
+
+namespace hatch::bench {
+
+namespace {
+
+// The surface for n particles: more triangles for more particles (20k to 328k).
+int surfaceLevel(long n) { return n <= 20000 ? 5 : (n <= 300000 ? 6 : 7); }
+
+struct Fixture {
+  TriangleSoup soup;
+  TriangleIndex surface;
+  ParticleSet particles;
+  explicit Fixture(long n) : soup(icosphere(surfaceLevel(n))), surface(soup), particles(fibonacciParticles(n, surface)) {}
+};
+
+void solve(benchmark::State& state) {
+  const long n = state.range(0);
+  SphParams params;
+  params.steps = static_cast<int>(state.range(1));
+  params.neighbourSkin = state.range(2) / 100.0;
+  params.gravityDirection = Vec3(0, 0, -1);
+  const Fixture f(n);
+  SphReport r;
+  for (auto _ : state) {
+    SphSolver solver(f.particles, f.surface, params);
+    solver.run();
+    r = solver.report();
+    benchmark::DoNotOptimize(solver.particles().velocity.data());
+  }
+  const double perStep = 1e3 / std::max(r.steps, 1);
+  state.counters["ms_step"] = benchmark::Counter((r.seconds_neighbours + r.seconds_forces + r.seconds_collision) * perStep);
+  state.counters["neigh_ms"] = r.seconds_neighbours * perStep;
+  state.counters["forces_ms"] = r.seconds_forces * perStep;
+  state.counters["collide_ms"] = r.seconds_collision * perStep;
+  state.counters["rebuilds"] = r.neighbourRebuilds;
+  state.counters["nbrs"] = r.meanNeighbours;
+  state.counters["rss_MB"] = peakRssMb();
+}
+
+void neighbourSearch(benchmark::State& state) {
+  const Fixture f(state.range(0));
+  std::vector<Vec3> points = f.particles.position;
+  const std::vector<int> order = mortonOrder(points);
+  for (long k = 0; k < static_cast<long>(order.size()); ++k) points[k] = f.particles.position[order[k]];
+  const double radius = 2.5 * 1.3 * f.particles.spacing * 1.25;  // M5 support, default h and skin
+  size_t pairs = 0;
+  for (auto _ : state) pairs = findNeighbours(points, radius).index.size();
+  state.counters["nbrs"] = static_cast<double>(pairs) / points.size();
+  state.counters["rss_MB"] = peakRssMb();
+}
+
+void collision(benchmark::State& state) {
+  const Fixture f(state.range(0));
+  FluidState s;
+  s.position = f.particles.position;
+  s.velocity.assign(s.position.size(), Vec3(0.01, 0, 0));
+  s.triangle = f.particles.triangle;
+  s.normal = f.particles.normal;
+  for (auto _ : state) {
+    for (Vec3& x : s.position) x *= 1.0 + 1e-4;  // off the surface, as after advection
+    collide(s, f.surface);
+  }
+  state.counters["rss_MB"] = peakRssMb();
+}
+
+#ifdef HATCH_BENCH_HAVE_SEED
+void seed(benchmark::State& state) {
+  const TriangleSoup soup = icosphere(3);  // 1,280 triangles, the scale of the paper's inputs
+  const TriangleIndex surface(soup);
+  SeedParams params;
+  params.particles = static_cast<int>(state.range(0));
+  size_t got = 0;
+  for (auto _ : state) got = seedParticles(soup, surface, params).size();
+  state.counters["particles"] = static_cast<double>(got);
+  state.counters["rss_MB"] = peakRssMb();
+}
+#endif
+
+const long kSizes[] = {2600, 10000, 20000, 100000, 300000, 1000000};
+
+void registerAll() {
+#ifdef HATCH_BENCH_HAVE_SEED
+  for (long n : kSizes) benchmark::RegisterBenchmark("seed", seed)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+  for (long n : kSizes)
+    benchmark::RegisterBenchmark("neighbours", neighbourSearch)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (long n : kSizes)
+    benchmark::RegisterBenchmark("collision", collision)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (long n : kSizes) {
+    const long steps = n <= 20000 ? 100 : 20;  // the targets: 20k x 100 steps, 1M x 20 steps
+    for (long skin : {0L, 25L})
+      benchmark::RegisterBenchmark("solve", solve)
+          ->Args({n, steps, skin})
+          ->ArgNames({"n", "steps", "skin%h"})
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
+  }
+}
+
+}  // namespace
+
+}  // namespace hatch::bench
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  hatch::bench::registerAll();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
