@@ -81,11 +81,28 @@ void writeAll(const std::string& path, int fd, const std::string& text) {
   }
 }
 
+// A symbolic link to an existing file is written through (the link stays a link);
+// anything else is replaced in place.
+std::filesystem::path resolveTarget(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_symlink(path, ec)) return path;
+  const std::filesystem::path real = std::filesystem::canonical(path, ec);
+  return ec ? std::filesystem::path(path) : real;
+}
+
+// Best effort: makes the rename itself durable.
+void syncDirectory(const std::filesystem::path& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
 }  // namespace
 
 void writeFileAtomic(const std::string& path, const std::string& text) {
   if (path.empty()) throw Error(Error::Kind::Usage, "", "the output path is empty");
-  const std::filesystem::path target(path);
+  const std::filesystem::path target = resolveTarget(path);
   const std::string name = target.filename().string();
   if (name.empty() || name == "." || name == "..") fail(path, "the output path names a directory, not a file");
   const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
@@ -93,19 +110,22 @@ void writeFileAtomic(const std::string& path, const std::string& text) {
 
   // An existing target must be a regular file (or a link to one); its mode is kept
   struct stat old {};
-  const bool exists = ::stat(path.c_str(), &old) == 0;
+  const bool exists = ::stat(target.c_str(), &old) == 0;
   if (exists && S_ISDIR(old.st_mode)) fail(path, "is a directory");
+  // (renaming over a device or fifo, e.g. /dev/null as root, would replace it)
+  if (exists && !S_ISREG(old.st_mode)) fail(path, "is not a regular file");
 
   TempFile temp;
   createTemp(path, dir, name, temp);
   writeAll(path, temp.fd, text);
-  if (exists && S_ISREG(old.st_mode)) ::fchmod(temp.fd, old.st_mode & 07777);  // best effort
+  if (exists) ::fchmod(temp.fd, old.st_mode & 07777);  // best effort
   if (::fsync(temp.fd) != 0) fail(path, "cannot flush to disk: " + errnoText(errno));
   const int fd = temp.fd;
   temp.fd = -1;
   if (::close(fd) != 0) fail(path, "cannot close the file: " + errnoText(errno));
-  if (::rename(temp.path.c_str(), path.c_str()) != 0) fail(path, "cannot replace the file: " + errnoText(errno));
+  if (::rename(temp.path.c_str(), target.c_str()) != 0) fail(path, "cannot replace the file: " + errnoText(errno));
   temp.committed = true;
+  syncDirectory(dir);
 }
 
 }  // namespace hatch

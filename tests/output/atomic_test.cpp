@@ -63,6 +63,18 @@ TEST(Atomic, WritesAndReplacesLeavingNoTemporaries) {
   EXPECT_EQ(readFile(dir + "/bare.txt"), "x");
 }
 
+TEST(Atomic, SymbolicLinkIsWrittenThrough) {
+  const std::string dir = test::tempDir("atomic-symlink");
+  fs::create_directory(dir + "/real");
+  writeFileAtomic(dir + "/real/drawing.svg", "old");
+  fs::create_symlink("real/drawing.svg", dir + "/link.svg");
+  writeFileAtomic(dir + "/link.svg", "new");
+  EXPECT_TRUE(fs::is_symlink(dir + "/link.svg"));
+  EXPECT_EQ(readFile(dir + "/real/drawing.svg"), "new");
+  EXPECT_EQ(listDir(dir + "/real"), std::vector<std::string>{"drawing.svg"});
+  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"link.svg", "real"}));
+}
+
 TEST(Atomic, MissingDirectoryThrowsAndCreatesNothing) {
   const std::string dir = test::tempDir("atomic-missing");
   for (const char* name : {"/no/such/dir/out.svg", "/no/out.pdf", "/no/out.png"}) {
@@ -93,6 +105,19 @@ TEST(Atomic, TargetIsADirectory) {
   EXPECT_TRUE(fs::is_directory(path));
   EXPECT_EQ(readFile(dir + "/out.svg/inside"), "keep");
   EXPECT_EQ(listDir(dir), std::vector<std::string>{"out.svg"});
+}
+
+TEST(Atomic, FifosAndDevicesAreNeverReplaced) {
+  // (checked on a fifo in a temporary directory: a regression must not be able to
+  // replace the machine's /dev/null)
+  const std::string dir = test::tempDir("atomic-fifo");
+  ASSERT_EQ(::mkfifo((dir + "/pipe.svg").c_str(), 0644), 0);
+  const std::string msg = expectOutputError([&] { writeFileAtomic(dir + "/pipe.svg", "x"); }, dir + "/pipe.svg");
+  EXPECT_NE(msg.find("not a regular file"), std::string::npos) << msg;
+  struct stat st {};
+  ASSERT_EQ(::stat((dir + "/pipe.svg").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"pipe.svg"});
 }
 
 TEST(Atomic, FailedWriteNeverTruncatesTheExistingFile) {

@@ -46,7 +46,8 @@ std::string pngBytes(const Drawing& drawing, const OutputOptions& options);
 // ".<name>.tmp-<pid>-<random>" in the same directory, fsync, rename. On failure the
 // temporary is removed, an existing `path` is left untouched, and Error(Output,
 // path, cause) says why (missing directory, parent not a directory, permission,
-// target is a directory, disk full...).
+// target is a directory, disk full...). An existing file keeps its permission
+// bits; a symbolic link to a file is written through (the link stays).
 void writeFileAtomic(const std::string& path, const std::string& text);
 
 // SVG number: `precision` decimals (0..12), trailing zeros and a bare "." trimmed,
