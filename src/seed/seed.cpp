@@ -65,6 +65,22 @@ ParticleSet emptyParticles(size_t n) {
   return ps;
 }
 
+// Particles reordered along a Morton (Z-) curve of cells about one spacing wide, so
+// that neighbours in space are neighbours in memory for the solver's queries.
+ParticleSet mortonOrdered(const ParticleSet& in) {
+  const detail::PointGrid grid(in.position, std::max(in.spacing, 1e-300));
+  const std::vector<int>& order = grid.order();
+  ParticleSet out = in;
+  for (size_t k = 0; k < order.size(); ++k) {
+    const int i = order[k];
+    out.position[k] = in.position[i];
+    out.triangle[k] = in.triangle[i];
+    out.normal[k] = in.normal[i];
+    out.mass[k] = in.mass[i];
+  }
+  return out;  // velocity, density and pressure are uniform at rest
+}
+
 }  // namespace
 
 double poissonSpacing(double totalArea, int particles) {
@@ -130,8 +146,8 @@ ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface
     throw Error(Error::Kind::Usage, "", "seeding: the TriangleIndex was not built from this mesh");
   const double totalArea = soupArea(soup);
   if (!(totalArea > 0.0)) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
-  return params.mode == SeedingMode::Loop ? seedLoop(soup, surface, params, totalArea)
-                                          : seedUniform(soup, surface, params, totalArea);
+  return mortonOrdered(params.mode == SeedingMode::Loop ? seedLoop(soup, surface, params, totalArea)
+                                                        : seedUniform(soup, surface, params, totalArea));
 }
 
 }  // namespace hatch

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <limits>
@@ -280,8 +281,21 @@ TEST(TriangleIndex, ThroughputOn300kTriangles) {
     return pts.size() / sec;
   };
   const double nearRate = rate(near), boxRate = rate(box);
-  std::printf("[ perf ] 327,680 triangles: build %.3f s, near-surface %.0f queries/s, in-box %.0f queries/s (1 thread)\n",
-              buildS, nearRate, boxRate);
+  // The solver's pattern: particles in a space-filling-curve order (seed's output order).
+  auto spread = [](std::uint64_t x) {
+    std::uint64_t r = 0;
+    for (int b = 0; b < 21; ++b) r |= ((x >> b) & 1ULL) << (3 * b);
+    return r;
+  };
+  auto key = [&](const Vec3& p) {
+    const Vec3 q = (p + Vec3::Constant(1.01)) * (2097151.0 / 2.02);
+    return spread(std::uint64_t(q.x())) | spread(std::uint64_t(q.y())) << 1 | spread(std::uint64_t(q.z())) << 2;
+  };
+  std::vector<Vec3> ordered = near;
+  std::sort(ordered.begin(), ordered.end(), [&](const Vec3& a, const Vec3& b) { return key(a) < key(b); });
+  const double orderedRate = rate(ordered);
+  std::printf("[ perf ] 327,680 triangles: build %.3f s; queries/s (1 thread): near-surface random order %.0f, "
+              "Z-order %.0f, anywhere in the box %.0f\n", buildS, nearRate, orderedRate, boxRate);
   EXPECT_GT(nearRate, 1e5);  // generous floor on a shared 2-core machine
   for (int i = 0; i < 20; ++i) {
     const Brute ref = bruteClosest(s, near[i]);

@@ -235,6 +235,22 @@ TEST(SeedParticles, DeterministicAcrossRunsAndThreads) {
   }
 }
 
+// Particles come in a space-filling-curve order: consecutive ones are close.
+TEST(SeedParticles, SpatiallyCoherentOrder) {
+  for (SeedingMode mode : {SeedingMode::Uniform, SeedingMode::Loop}) {
+    const TriangleSoup s = test::torus();
+    const TriangleIndex index(s);
+    SeedParams p;
+    p.particles = 5000;
+    p.mode = mode;
+    const ParticleSet ps = seedParticles(s, index, p);
+    double step = 0.0;
+    for (size_t k = 1; k < ps.size(); ++k) step += (ps.position[k] - ps.position[k - 1]).norm() / (ps.size() - 1);
+    std::printf("[ seed ] mean distance between consecutive particles: %.2f spacings\n", step / ps.spacing);
+    EXPECT_LT(step, 3.0 * ps.spacing);
+  }
+}
+
 TEST(SeedParticles, ForcedLevelAndErrors) {
   const TriangleSoup s = test::icosphere(1);
   const TriangleIndex index(s);

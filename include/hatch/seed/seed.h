@@ -76,6 +76,8 @@ double poissonSpacing(double totalArea, int particles);
 // projection: candidates lie on their triangle. Loop: every vertex of the Loop
 // level chosen by chooseLoopLevel, projected with surface.closest; mass rho0 x a
 // third of the incident refined-triangle areas (on the projected positions).
+// Particles come in the Morton (Z-curve) order of their positions (cells about one
+// spacing wide), so spatial neighbours are close in memory.
 // `surface` must be built from `soup`. Deterministic for a given params.seed, for any
 // OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with
 // area), Error(Usage) if particles < 1 with levels < 0.
