@@ -124,6 +124,9 @@ ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, con
 ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
                         double totalArea) {
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
+  if (params.particles > kMaxUniformParticles)
+    throw Error(Error::Kind::Usage, "", "seeding: at most " + std::to_string(kMaxUniformParticles) +
+                                            " particles in uniform mode (asked for " + std::to_string(params.particles) + ")");
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
   const detail::AreaSamples cand = detail::sampleByArea(soup, count, params.seed);
   const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, totalArea, params.seed);

@@ -263,6 +263,27 @@ TEST(SeedParticles, ForcedLevelAndErrors) {
   EXPECT_THROW(seedParticles(s, index, p), Error);
   const TriangleSoup empty;
   EXPECT_THROW(seedParticles(empty, TriangleIndex(empty), SeedParams{}), Error);
+  TriangleSoup flat;  // only zero-area faces
+  flat.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0, 0)};
+  flat.triangles = {{0, 1, 2}, {0, 0, 1}};
+  EXPECT_THROW(seedParticles(flat, TriangleIndex(flat), SeedParams{}), Error);
+  SeedParams huge;
+  huge.particles = kMaxUniformParticles + 1;
+  EXPECT_THROW(seedParticles(s, index, huge), Error);
+  // A different mesh than the index was built from.
+  EXPECT_THROW(seedParticles(test::icosphere(2), index, SeedParams{}), Error);
+}
+
+TEST(SeedParticles, TinyCounts) {
+  const TriangleSoup s = test::flatPatch(4);
+  const TriangleIndex index(s);
+  for (int n : {1, 2, 7, 50}) {
+    SeedParams p;
+    p.particles = n;
+    const ParticleSet ps = seedParticles(s, index, p);
+    EXPECT_EQ(ps.size(), static_cast<size_t>(n));
+    expectValidParticles(ps, s, index, "flat_patch n=" + std::to_string(n));
+  }
 }
 
 TEST(SeedParticles, LevelChoice) {

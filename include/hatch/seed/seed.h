@@ -21,8 +21,10 @@ enum class SeedingMode {
 // No Loop level is chosen (or accepted when forced) whose refined vertex count would
 // exceed kMaxRefinedVertices (about 1 GB of working memory at the cap).
 inline constexpr long kMaxRefinedVertices = 8'000'000;
-// Uniform mode draws kUniformCandidates x particles candidates before thinning.
+// Uniform mode draws kUniformCandidates x particles candidates before thinning, and
+// accepts at most kMaxUniformParticles (about 1.5 GB of working memory at the cap).
 inline constexpr double kUniformCandidates = 3.0;
+inline constexpr int kMaxUniformParticles = 5'000'000;
 
 struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
@@ -80,7 +82,9 @@ double poissonSpacing(double totalArea, int particles);
 // spacing wide), so spatial neighbours are close in memory.
 // `surface` must be built from `soup`. Deterministic for a given params.seed, for any
 // OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with
-// area), Error(Usage) if particles < 1 with levels < 0.
+// area), Error(Usage) if particles < 1 (Uniform, or Loop with levels < 0), if
+// particles > kMaxUniformParticles in Uniform mode, or if a forced Loop level exceeds
+// kMaxRefinedVertices.
 ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params);
 
 }  // namespace hatch
