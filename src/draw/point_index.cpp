@@ -112,10 +112,10 @@ double PointIndex::boxDist2(const Node& n, const Vec2& q) {
 }
 
 void PointIndex::Best::offer(double dist2, int pid) {
-  if (dist2 > limit()) return;
-  // Insertion by (distance, id)
+  if (!admits(dist2)) return;
+  // Insertion by distance, after the equal ones already found
   int at = count;
-  while (at > 0 && (d2[at - 1] > dist2 || (d2[at - 1] == dist2 && id[at - 1] > pid))) --at;
+  while (at > 0 && d2[at - 1] > dist2) --at;
   if (at >= k) return;
   const int last = std::min(count, k - 1);
   for (int i = last; i > at; --i) {
@@ -146,8 +146,8 @@ void PointIndex::search(int index, const Vec2& q, Best& best) const {
   const int first = leftFirst ? node.left : node.right, second = leftFirst ? node.right : node.left;
   const double d1 = leftFirst ? dl : dr, d2 = leftFirst ? dr : dl;
   const bool live1 = (leftFirst ? liveL : liveR) > 0, live2 = (leftFirst ? liveR : liveL) > 0;
-  if (live1 && d1 <= best.limit()) search(first, q, best);
-  if (live2 && d2 <= best.limit()) search(second, q, best);
+  if (live1 && best.admits(d1)) search(first, q, best);
+  if (live2 && best.admits(d2)) search(second, q, best);
 }
 
 int PointIndex::nearest(const Vec2& q, double maxDist2) const {

@@ -5,8 +5,10 @@
 // Internal to the draw module (not installed in include/).
 //
 // Points are in drawing units. Ids are indices into the vector given to the
-// constructor. Ties in distance are broken by the smaller id, so every query
-// result depends only on the point set and the live set, never on tree layout.
+// constructor. Among points at exactly the same distance the first one met by the
+// traversal wins (subtrees that cannot be strictly nearer are skipped, so thousands
+// of coincident points cost O(log n), not O(n)); the tree layout depends only on
+// the points (median splits, ties by id), so results are deterministic.
 // An empty point set is valid: every query returns "none".
 
 #include <limits>
@@ -38,7 +40,7 @@ class PointIndex {
   int nearest(const Vec2& q, double maxDist2 = std::numeric_limits<double>::infinity()) const;
 
   // Up to k (<= kMaxK) nearest live points with squared distance <= maxDist2,
-  // written to out, nearest first (ties: smaller id first); returns how many.
+  // written to out, nearest first; returns how many.
   int kNearest(const Vec2& q, int k, int* out,
                double maxDist2 = std::numeric_limits<double>::infinity()) const;
 
@@ -59,7 +61,8 @@ class PointIndex {
     int count = 0, k = 1;
     double bound;  // squared distance a candidate must not exceed
     void offer(double dist2, int pid);
-    double limit() const { return count < k ? bound : d2[count - 1]; }
+    // Could a point (or box) at squared distance d still enter the result?
+    bool admits(double d) const { return count < k ? d <= bound : d < d2[count - 1]; }
   };
 
   struct Cell {

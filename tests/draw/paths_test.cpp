@@ -326,6 +326,30 @@ TEST(Paths, OrderingNeverMakesAGoodOrderWorse) {
   }
 }
 
+TEST(Paths, DegenerateInputsStayCorrect) {
+  // 20k copies of one segment: every endpoint coincides with 20k others
+  Layer same = makeLayer(LayerRole::Hatch, 0.3);
+  for (int i = 0; i < 20000; ++i) same.strokes.push_back(line({0, 0}, {1, 0}));
+  const std::clock_t c0 = std::clock();
+  optimizePaths(same, PathParams{});
+  const double seconds = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  std::printf("[ paths ] 20k coincident strokes: %.3f s CPU\n", seconds);
+  EXPECT_LT(seconds, 1.0) << "coincident endpoints must not make searches linear (was 11 s)";
+  const PathStats st = measurePaths(same);
+  EXPECT_NEAR(st.ink, 20000.0, 1e-6);
+  EXPECT_EQ(st.travel, 0.0);  // one zig-zag chain starting at the origin
+  // Zero-length strokes (pen dots) are kept unless minLength asks otherwise
+  Layer dots = makeLayer(LayerRole::Hatch, 0.3);
+  for (int i = 0; i < 100; ++i) dots.strokes.push_back(line({i * 1.0, 5}, {i * 1.0, 5}));
+  optimizePaths(dots, PathParams{});
+  EXPECT_EQ(dots.strokes.size(), 100u);
+  EXPECT_NEAR(measurePaths(dots).travel, std::hypot(0.0, 5.0) + 99.0, 1e-9);
+  PathParams noDots;
+  noDots.minLength = 1e-9;
+  optimizePaths(dots, noDots);
+  EXPECT_TRUE(dots.strokes.empty());
+}
+
 TEST(Paths, HundredThousandStrokesOrderWellUnderASecond) {
   // Hatch-like: 100k short parallel segments over a 300 x 300 page, shuffled
   std::mt19937 rng(5u);

@@ -35,7 +35,7 @@ PathStats measurePaths(const Layer& layer);
 //     when their end is nearer, then `improvePasses` passes of 2-opt (segment
 //     reversal) and Or-opt (moving runs of 1-3 strokes, possibly reversed), both
 //     over the 6 nearest endpoints of each endpoint (kd-tree);
-//     if the given order (after merging, also 2-opt improved) travels less, it is kept,
+//     if the given order (after merging, improved the same way) travels less, it is kept;
 //     then each closed stroke (first point == last) is rotated to start at the vertex
 //     that makes the jumps into and out of it shortest.
 // Deterministic: the result depends only on the input strokes and params.
