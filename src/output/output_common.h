@@ -22,11 +22,15 @@ inline void checkPage(const Drawing& drawing) {
                                             " x " + std::to_string(drawing.height) + " " + drawing.unit + ")");
 }
 
-// Throws Error(Runtime) if a point of the stroke is NaN or infinite (an upstream bug).
+// Throws Error(Runtime) if a point or width of the stroke is NaN or infinite (an
+// upstream bug).
 inline void checkStroke(const Stroke& stroke, const Layer& layer) {
   for (const Vec2& p : stroke.points)
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
       throw Error(Error::Kind::Runtime, "", "layer '" + layerLabel(layer) + "' has a non-finite stroke point");
+  for (const double w : stroke.widths)
+    if (!std::isfinite(w))
+      throw Error(Error::Kind::Runtime, "", "layer '" + layerLabel(layer) + "' has a non-finite stroke width");
 }
 
 }  // namespace hatch::detail

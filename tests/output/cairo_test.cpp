@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
+#include <limits>
 
 #include "hatch/core/error.h"
 #include "hatch/output/write.h"
@@ -229,6 +230,16 @@ TEST(Output, NonFinitePointsAreRefusedInEveryFormat) {
   Drawing d = sampleDrawing();
   d.layers[1].strokes[3].points[1].x() = std::nan("");
   const std::string dir = test::tempDir("nonfinite");
+  Drawing badWidth = sampleDrawing();
+  badWidth.layers[2].strokes[0].widths[4] = std::numeric_limits<double>::infinity();
+  for (const char* ext : {".pdf", ".png"}) {
+    try {
+      writeDrawing(badWidth, dir + "/w" + ext, OutputOptions{});
+      FAIL() << ext << " drew an infinite width";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), Error::Kind::Runtime) << ext;
+    }
+  }
   for (const char* ext : {".svg", ".pdf", ".png"}) {
     try {
       writeDrawing(d, dir + "/x" + ext, OutputOptions{});
