@@ -36,6 +36,13 @@ Vec3 unitOrZero(const Vec3& v) {
 
 }  // namespace
 
+Vec3 crossDirection(const Vec3& direction, const Vec3& surfaceNormal, const Vec3& crossNormal) {
+  Vec3 b = direction.cross(crossNormal);  // b_i = v_i^tan x n_i
+  b -= b.dot(surfaceNormal) * surfaceNormal;
+  if (b.norm() < 1e-6) b = direction.cross(surfaceNormal);  // n_i (nearly) along v_tan
+  return b.normalized();
+}
+
 void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2) {
   // Duff et al. 2017, "Building an orthonormal basis, revisited".
   const double s = n.z() >= 0.0 ? 1.0 : -1.0;
@@ -48,7 +55,8 @@ void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2) {
 struct CrossField::Impl {
   Cloud cloud;
   std::vector<Vec3> unitVelocity;  // v_tan / |v_tan|
-  std::vector<Vec3> normal;        // unit n_T or sign-aligned eq. (7)
+  std::vector<Vec3> normal;        // unit n_T
+  std::vector<Vec3> sphNormal;     // unit eq. (7), sign-aligned with n_T (only with NormalSource::Sph)
   const TriangleIndex* surface = nullptr;
   bool sph = false;
   bool smooth = false;
@@ -82,11 +90,11 @@ CrossField::CrossField(const ParticleSet& particles, const TriangleIndex& surfac
     if (nt.squaredNorm() == 0.0 && i < particles.triangle.size() && particles.triangle[i] >= 0)
       nt = surface.normal(particles.triangle[i]);
     nt = unitOrZero(nt);
-    if (m.sph) {  // eq. (7), its sign made to agree with n_T (the sign carries no meaning here)
-      Vec3 ns = unitOrZero(particles.sphNormal[i]);
-      if (ns.squaredNorm() > 0.0) nt = ns.dot(nt) < 0.0 ? Vec3(-ns) : ns;
-    }
     m.normal[i] = nt;
+    if (m.sph) {  // eq. (7), its sign made to agree with n_T (the sign carries no meaning here)
+      const Vec3 ns = unitOrZero(particles.sphNormal[i]);
+      m.sphNormal.push_back(ns.dot(nt) < 0.0 ? Vec3(-ns) : ns);
+    }
   }
   m.tree = std::make_unique<KdTree>(3, m.cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   m.tree->buildIndex();
@@ -108,7 +116,10 @@ FieldFrame CrossField::fieldAtParticle(size_t i) const {
   const double len = u.norm();
   if (!(len > 1e-9)) return f;
   f.direction = u / len;
-  f.cross = f.direction.cross(f.normal).normalized();  // b_i = v_i^tan x n_i^T
+  const Vec3 ni = impl_->sph ? impl_->sphNormal[i] : f.normal;
+  f.cross = crossDirection(f.direction, f.normal, ni);
+  const Vec3 raw = f.direction.cross(ni);  // b_i = v_i^tan x n_i
+  f.crossRaw = raw.norm() > 1e-6 ? Vec3(raw.normalized()) : f.cross;
   f.coherence = 1.0;
   return f;
 }
@@ -116,7 +127,7 @@ FieldFrame CrossField::fieldAtParticle(size_t i) const {
 Vec3 CrossField::normalAt(const Vec3& p, int triangle) const {
   const Impl& m = *impl_;
   const Vec3 nt = triangle >= 0 ? m.surface->normal(triangle) : Vec3::Zero();
-  if (!m.sph && !m.smooth && nt.squaredNorm() > 0.0) return nt;
+  if (!m.smooth && nt.squaredNorm() > 0.0) return nt;
   // Sign-aligned kernel average of the particle normals (also the fallback on a degenerate triangle).
   size_t idx[kMaxNeighbours];
   double d2[kMaxNeighbours];
@@ -167,7 +178,21 @@ FieldFrame CrossField::fieldAt(const Vec3& p, const Vec3& normal) const {
   f.coherence = std::min(1.0, std::sqrt(diff * diff + 4.0 * sxy * sxy) / trace);
   const double angle = 0.5 * std::atan2(2.0 * sxy, diff);  // principal eigenvector
   f.direction = (std::cos(angle) * e1 + std::sin(angle) * e2).normalized();
-  f.cross = f.direction.cross(normal).normalized();  // b = v_tan x n
+  if (!m.sph) {
+    f.cross = f.direction.cross(normal).normalized();  // b = v_tan x n_T
+    f.crossRaw = f.cross;
+    return f;
+  }
+  // Eq. (7) normals: their sign-aligned kernel average at p.
+  Vec3 ns = Vec3::Zero();
+  for (size_t j = 0; j + 1 < k || (k == 1 && j == 0); ++j) {
+    const Vec3& nj = m.sphNormal[idx[j]];
+    const double w = std::pow(1.0 - std::min(d2[j] / r2, 1.0), 2) + (j == 0 ? 1e-12 : 0.0);
+    ns += (nj.dot(normal) < 0.0 ? -w : w) * nj;
+  }
+  f.cross = crossDirection(f.direction, normal, ns);
+  const Vec3 raw = f.direction.cross(ns);
+  f.crossRaw = raw.norm() > 1e-6 ? Vec3(raw.normalized()) : f.cross;
   return f;
 }
 

@@ -24,9 +24,10 @@ struct ParticleStrokes {
   std::vector<Segment> segments;
 };
 
-// The drawn pieces of the segment through particle position p along tangent t.
-void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t, double viewCos, int layer,
-                   ParticleStrokes& out) {
+// The drawn pieces of the segment through particle position p along the unit vector t
+// (tangent, or b with eq. 7 normals); n: the surface normal n_T.
+void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t, const Vec3& normal, double viewCos,
+                   int layer, ParticleStrokes& out) {
   const Vec3 c = ctx.camera.toDrawing(p);
   const double eps = 1e-4 * std::max(ctx.particles.spacing, ctx.visibility.baseTolerance());
   const double j = (ctx.camera.toDrawing(p + eps * t) - c).head<2>().norm() / eps;  // drawing per model unit
@@ -40,8 +41,11 @@ void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t,
     const double s = -half + 2.0 * half * k / (n - 1);
     const Vec3 q = p + (s / j) * t;  // on the tangent line; projects onto a straight drawing segment
     pts[k] = ctx.camera.toDrawing(q).head<2>();
+    // Off the surface by no more than the tolerance, plus the designed lift of a vector
+    // leaving the tangent plane (b with eq. 7 normals).
     const double lift = ctx.surface.closest(q).distance;
-    keep[k] = lift <= ctx.visibility.toleranceAt(q, viewCos) && ctx.visibility.visible(q, viewCos);
+    const double allowed = ctx.visibility.toleranceAt(q, viewCos) + std::abs(s / j * t.dot(normal));
+    keep[k] = lift <= allowed && ctx.visibility.visible(q, viewCos);
     if (!keep[k]) ++out.cut;
   }
   for (auto [b, e] : keptRuns(keep)) out.segments.push_back({std::vector<Vec2>(pts.begin() + b, pts.begin() + e), layer});
@@ -60,8 +64,8 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
     return r;
   }
   const bool thick = tone.level == ToneLevel::Silhouette;
-  segmentPieces(ctx, p, f.direction, tone.view, thick ? 2 : 0, r);
-  if (tone.level >= ToneLevel::Shadow) segmentPieces(ctx, p, f.cross, tone.view, thick ? 2 : 1, r);
+  segmentPieces(ctx, p, f.direction, f.normal, tone.view, thick ? 2 : 0, r);
+  if (tone.level >= ToneLevel::Shadow) segmentPieces(ctx, p, f.crossRaw, f.normal, tone.view, thick ? 2 : 1, r);
   return r;
 }
 

@@ -38,16 +38,20 @@ TEST(CrossField, PerpendicularAndTangentOverTheSuite) {
     ASSERT_GT(ps.size(), 100u);
     for (NormalSource src : {NormalSource::Triangle, NormalSource::Sph}) {
       ParticleSet withSph = ps;
-      if (src == NormalSource::Sph) withSph.sphNormal = ps.normal;  // stand-in for eq. (7)
+      std::mt19937_64 rng(3);
+      std::normal_distribution<double> noise(0.0, 0.3);
+      if (src == NormalSource::Sph)  // stand-in for eq. (7): noisy normals of either sign
+        for (size_t i = 0; i < ps.size(); ++i)
+          withSph.sphNormal.push_back((i % 2 ? -1.0 : 1.0) * (ps.normal[i] + Vec3(noise(rng), noise(rng), noise(rng))));
       const CrossField field(withSph, index, src);
       double worst = 0.0;
       int defined = 0;
       auto check = [&](const FieldFrame& f) {
         if (f.coherence <= 0.0) return;
         ++defined;
+        const double perpendicular = src == NormalSource::Triangle ? std::abs(f.direction.dot(f.cross)) : 0.0;
         worst = std::max({worst, std::abs(f.direction.dot(f.normal)), std::abs(f.cross.dot(f.normal)),
-                          std::abs(f.direction.dot(f.cross)), std::abs(f.direction.norm() - 1.0),
-                          std::abs(f.cross.norm() - 1.0)});
+                          perpendicular, std::abs(f.direction.norm() - 1.0), std::abs(f.cross.norm() - 1.0)});
       };
       for (size_t i = 0; i < ps.size(); ++i) check(field.fieldAtParticle(i));
       for (const SurfacePoint& sp : surfacePoints(m.soup, index, 2000)) check(field.fieldAt(sp.position, sp.triangle));

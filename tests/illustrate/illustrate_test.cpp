@@ -11,6 +11,8 @@
 #include "hatch/core/error.h"
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/load.h"
+#include "hatch/seed/seed.h"
+#include "hatch/sph/solver.h"
 #include "support/mesh_suite.h"
 #include "scene.h"
 
@@ -61,6 +63,55 @@ TEST(Illustrate, ToneInkAndCoherencePerModelAndStyle) {
       coherence[style == StrokeStyle::Lines] = q.coherence;
     }
     EXPECT_GT(coherence[1], coherence[0] + 0.04) << m.name;
+  }
+}
+
+// The real pipeline: seedParticles -> SphSolver (gravity along the view, eq. 7 normals
+// computed) -> illustrate, with triangle and SPH normals, both styles.
+TEST(Illustrate, SeededSphFieldOnSpot) {
+  const std::string path = dataPath("spot.obj");
+  if (path.empty()) GTEST_SKIP() << "data/spot.obj missing";
+  Scene scene = makeScene(loadMesh(path), CameraParams{}, 100);
+  SeedParams seed;
+  seed.particles = 15000;
+  SphParams sph;
+  sph.gravityDirection = scene.camera.forward;
+  sph.sphNormals = true;
+  SphSolver solver(seedParticles(scene.soup, *scene.index, seed), *scene.index, sph);
+  solver.run();
+  scene.particles = solver.particles();
+  for (NormalSource normals : {NormalSource::Triangle, NormalSource::Sph})
+    for (StrokeStyle style : {StrokeStyle::Paper, StrokeStyle::Lines}) {
+      IllustrationParams p = defaultParams(style);
+      p.normals = normals;
+      const Illustration ill = illustrateScene(scene, p);
+      const Quality q = measure(scene, ill, p);
+      const char* nn = normals == NormalSource::Sph ? "sph" : "triangle";
+      std::printf("[ quality ] spot+sph %-8s %-5s %s\n", nn, styleName(style), describe(q).c_str());
+      dump(ill, scene.camera, std::string("spot_sph_") + nn + "_" + styleName(style));
+      SCOPED_TRACE(std::string(nn) + " " + styleName(style));
+      EXPECT_LT(q.inkOff, 0.01);
+      if (normals == NormalSource::Triangle) EXPECT_GT(q.spearman, 0.8);
+      EXPECT_LT(q.levelInk[0], q.levelInk[2]);
+    }
+}
+
+// A light from the left of the view darkens the right half of a sphere.
+TEST(Illustrate, LightSetsTheSide) {
+  CameraParams view;
+  view.azimuthDeg = 0.0;
+  view.elevationDeg = 0.0;
+  const Scene scene = makeScene(icosphere(4), view, 6000);
+  const Vec3 right = scene.camera.view.block<1, 3>(0, 0).transpose();
+  for (StrokeStyle style : {StrokeStyle::Paper, StrokeStyle::Lines}) {
+    IllustrationParams p = defaultParams(style);
+    p.light = Vec3(right + scene.camera.forward).normalized();  // travelling to the right and into the scene
+    const InkImage img = inkImage(illustrateScene(scene, p), scene.camera, 1.0);
+    double half[2] = {0, 0};
+    for (int y = 0; y < img.rows; ++y)
+      for (int x = 0; x < img.cols; ++x) half[x >= img.cols / 2] += img.ink[static_cast<size_t>(y) * img.cols + x];
+    std::printf("[ light ] %s: ink left %.0f right %.0f\n", styleName(style), half[0], half[1]);
+    EXPECT_GT(half[1], 2.0 * half[0]) << styleName(style);
   }
 }
 

@@ -2,7 +2,11 @@
 // The direction and cross fields (paper section 4, "Velocity field on surfaces" and
 // "Constructing cross field"), evaluated anywhere on the surface.
 //   direction: v_tan, taken without orientation or magnitude (a direction field);
-//   cross:     b = v_tan x n_T (or x n_i, eq. 7, with NormalSource::Sph).
+//   cross:     b = v_tan x n_T, or with NormalSource::Sph b = v_tan x n_i (eq. 7)
+//              projected to the tangent plane of n_T (so it stays drawable on the
+//              surface; it is then not perpendicular to v_tan where eq. 7 is
+//              spurious, the paper's Figure 4a).
+// The tone always uses n_T (the paper's d_i is taken with n_i^T).
 // At a particle the fields are the particle's own (fieldAtParticle). Elsewhere
 // (fieldAt) they come from the `neighbours` nearest particles (nanoflann kd-tree):
 // the kernel-weighted structure tensor sum w_j u_j u_j^T of the particles' unit
@@ -26,9 +30,11 @@ namespace hatch {
 class TriangleIndex;
 
 struct FieldFrame {
-  Vec3 normal = Vec3::Zero();     // unit surface normal used for tone and the cross field (unoriented)
+  Vec3 normal = Vec3::Zero();     // unit surface normal n_T (or smoothed n_T), unoriented: tone and tangent plane
   Vec3 direction = Vec3::Zero();  // unit tangent: the hatching direction (sign arbitrary)
-  Vec3 cross = Vec3::Zero();      // unit tangent: direction x normal
+  Vec3 cross = Vec3::Zero();      // unit tangent: direction x normal (projected eq. 7 with Sph)
+  Vec3 crossRaw = Vec3::Zero();   // unit b = v_tan x n_i as the paper draws it (= cross with n_T;
+                                  // with eq. 7 it leaves the tangent plane where n_i is spurious)
   double coherence = 0.0;         // [0, 1]; 0: undefined (direction and cross are then zero)
 };
 
@@ -48,12 +54,12 @@ class CrossField {
   size_t size() const;
   bool usesSphNormals() const;
 
-  // Unit normal of particle i: n_T, or eq. (7) sign-aligned with n_T.
+  // Unit normal n_T of particle i.
   Vec3 particleNormal(size_t i) const;
   // The particle's own fields (the paper's per-particle vectors).
   FieldFrame fieldAtParticle(size_t i) const;
-  // Unit normal at surface point p lying on `triangle`: n_T, or (Sph or smoothNormals)
-  // the kernel average of the particle normals within 60 degrees of n_T, sign-aligned with n_T.
+  // Unit normal at surface point p lying on `triangle`: n_T, or (smoothNormals) the
+  // kernel average of the particles' n_T within 60 degrees of it, sign-aligned with it.
   Vec3 normalAt(const Vec3& p, int triangle) const;
   // Interpolated fields at surface point p on `triangle`.
   FieldFrame fieldAt(const Vec3& p, int triangle) const;
@@ -64,6 +70,10 @@ class CrossField {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// The cross direction: direction x crossNormal projected to the plane of the unit
+// surfaceNormal, normalised (direction x surfaceNormal where that vanishes).
+Vec3 crossDirection(const Vec3& direction, const Vec3& surfaceNormal, const Vec3& crossNormal);
 
 // Unit tangent frame (e1, e2) of a unit normal, deterministic in n.
 void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2);

@@ -25,7 +25,10 @@ struct IllustrationParams {
   double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
   double silhouetteBand = 0.12;   // 0 < d < band: silhouette (both fields, thick)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
-  NormalSource normals = NormalSource::Triangle;
+  NormalSource normals = NormalSource::Triangle;  // b = v_tan x n: n_T or eq. (7); tone always uses n_T.
+                                  // Only the paper style can show it: a curve traced on the surface
+                                  // follows b projected to the tangent plane, which is +-v_tan x n_T
+                                  // whatever n (b is perpendicular to v_tan)
   bool smoothNormals = true;      // lines style: the normal at a surface point is the kernel average of
                                   // the nearby particles' normals (n_T or eq. 7) rather than the one
                                   // triangle's, so tone boundaries do not follow the facets

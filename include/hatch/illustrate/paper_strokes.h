@@ -2,7 +2,8 @@
 // Style `paper` (paper section 4, "Surface art style rules", Figure 6): at every
 // visible particle one straight segment of segmentLength (drawing units after the
 // mm conversion) along the projection of its v_tan (midtones and darker) and one
-// along its b = v_tan x n_T (shadows and silhouettes), centred on the particle.
+// along its b = v_tan x n_T, or v_tan x n_i (eq. 7) with NormalSource::Sph, drawn as
+// the 3D vector the paper draws (shadows and silhouettes), centred on the particle.
 // Silhouette-level segments go to the silhouette layer, drawn thick.
 // A segment is the projection of the 3D tangent line through the particle; each of
 // its samples is kept only while that tangent point stays on the visible surface
