@@ -30,7 +30,7 @@ struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
   int particles = 15000;  // target particle count (the paper's typical count)
   int levels = -1;        // Loop mode: >= 0 forces this Loop level; < 0 picks it from `particles`
-  double weldTolerance = 1e-6;  // relative to the bounding-box diagonal, for topology only
+  double weldTolerance = 1e-6;  // Loop mode: relative to the bounding-box diagonal, for topology only
   unsigned seed = 1;      // for any randomised step; output is a pure function of it
 };
 
@@ -65,11 +65,14 @@ int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params);
 // The Poisson-disk spacing scale of N points on area A (Yuksel 2015, 2D r_max):
 // d = 2 r_max = 2 sqrt(A / (2 sqrt(3) N)), the neighbour distance of N points in a
 // hexagonal packing. Uniform mode's particles end up with mean nearest-neighbour
-// distance about 0.71 d and none closer than about 0.58 d (measured, seed_test). Model units; 0 if A <= 0 or N < 1.
+// distance about 0.71 d and none closer than about 0.58 d (measured, seed_test).
+// Model units; 0 if A <= 0 or N < 1.
 double poissonSpacing(double totalArea, int particles);
 
-// Returns particles with position (projected onto the input surface), triangle,
-// normal, mass (rho0 = 1 x area; the solver rescales), spacing and velocity zero.
+// Returns particles with position (on the input surface, model coordinates), triangle
+// (index into soup.triangles), normal (surface.normal(triangle)), mass (rho0 = 1 x
+// area, model units^2; the solver rescales), spacing = sqrt(A / N) with A the soup's
+// total triangle area, velocity zero, density rho0, pressure zero; sphNormal empty.
 // Uniform: kUniformCandidates x particles points drawn uniformly by area over the
 // input triangles (seeded), thinned by dart throwing in a seeded order at a
 // calibrated radius, the small surplus removed by weighted sample elimination
