@@ -32,12 +32,16 @@ MeshFormat formatOf(const std::string& path) {
                       "; expected .obj, .ply, .stl or .off)");
 }
 
-std::string readFile(const std::string& path) {
+// Missing, a directory or a device: before the extension is looked at.
+void requireRegularFile(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) failInput(path, "file not found");
   if (fs::is_directory(st)) failInput(path, "is a directory, not a mesh file");
   if (!fs::is_regular_file(st)) failInput(path, "not a regular file");
+}
+
+std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) failInput(path, std::string("cannot be read (") + std::strerror(errno) + ")");
   std::string bytes;
@@ -129,7 +133,7 @@ std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<st
 }  // namespace
 
 TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadOptions& options) {
-  if (!fs::exists(fs::path(path))) failInput(path, "file not found");
+  requireRegularFile(path);
   const MeshFormat format = formatOf(path);
   const std::string bytes = readFile(path);
   const detail::Scan info = scan(path, format, bytes);

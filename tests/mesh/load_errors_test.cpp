@@ -54,6 +54,9 @@ TEST_F(LoadErrors, FileMissingDirectoryUnreadable) {
   expectInputError(dir_ + "/nothing.obj", "file not found");
   fs::create_directories(dir_ + "/folder.obj");
   expectInputError(dir_ + "/folder.obj", "is a directory");
+  fs::create_directories(dir_ + "/folder");
+  expectInputError(dir_ + "/folder", "is a directory");
+  expectInputError("/dev/null", "not a regular file");
   const std::string locked = write("locked.obj", objText(sphere_.positions, polygonsOf(sphere_)));
   fs::permissions(locked, fs::perms::none);
   if (access(locked.c_str(), R_OK) == 0) GTEST_SKIP() << "running with permission to read anything (root)";
