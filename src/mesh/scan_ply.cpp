@@ -197,6 +197,9 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
       if (isVertex) scan.positions.push_back(p);
     }
   }
+  while (reader.next(line))
+    if (!splitTokens(line).empty())
+      failInput(path, "more records than the header declares", h.bodyLine + reader.lineNumber());
 }
 
 // Reads one binary value at `pos` (bounds checked by the caller).

@@ -248,6 +248,11 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
     out.append("\n");
   }
   scan.faces = static_cast<size_t>(nf);
+  // More records than the header declares: the counts are wrong (a vertex line
+  // too many would otherwise have been read as a face).
+  if (nextOffLine(reader, tokens))
+    failInput(path, "more records than the header declares (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
+                        " faces)", reader.lineNumber());
   return scan;
 }
 

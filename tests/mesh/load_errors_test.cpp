@@ -127,6 +127,10 @@ TEST_F(LoadErrors, CountsAndTruncation) {
   expectInputError(write("few_faces.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "the header declares 2 faces, the file ends after 1", 7);
   expectInputError(write("short_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n"), "face 0 declares 4 vertices but lists 3", 6);
   expectInputError(write("counts.off", "OFF\nthree 1 0\n"), "expected the counts", 2);
+  expectInputError(write("many_vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n"),
+                   "more records than the header declares (3 vertices, 1 faces)", 7);
+  expectInputError(write("many.ply", plyAsciiText(sphere_.positions, polygonsOf(sphere_)) + "3 0 1 2\n"),
+                   "more records than the header declares", 10 + 42 + 80 + 1);
   // Truncated binary PLY and STL: the offset is where the file ends.
   const std::string ply = plyBinaryBytes(sphere_.positions, polygonsOf(sphere_));
   const std::string cut = ply.substr(0, ply.size() - 7);

@@ -7,7 +7,8 @@
 
 namespace hatch {
 
-// Bounding box of the vertices referenced by triangles (all vertices if none).
+// Bounding box of the vertices referenced by triangles (all vertices if none;
+// an empty soup gives the zero box at the origin). Model units.
 Bounds computeBounds(const TriangleSoup& soup);
 
 struct WeldedMesh {
@@ -20,7 +21,8 @@ struct WeldedMesh {
 // taken in input order and each joins the earliest welded vertex within
 // `tolerance`, or starts a new one at its own position (so no chains: every
 // merged vertex is within `tolerance` of its welded vertex). Welded vertices are
-// numbered in order of first use; vertices no triangle references are left out.
+// numbered in the order of the input vertex that started them; vertices no
+// triangle references are left out.
 // Non-finite positions never merge.
 // Triangles keep their order and winding; triangles that collapse keep their slot.
 WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance);
