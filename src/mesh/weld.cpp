@@ -68,26 +68,32 @@ WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance) {
   const double h = tolerance > 0 ? tolerance : 1.0;  // tolerance 0: exact matches, any grid works
   const double tol2 = tolerance * tolerance;
   auto close = [&](const Vec3& a, const Vec3& b) { return tolerance > 0 ? (a - b).squaredNorm() <= tol2 : a == b; };
-  std::unordered_map<Cell, std::vector<int>, CellHash> grid;
+  // Grid of welded vertices: the newest in each cell, and a link to the previous one.
+  std::unordered_map<Cell, int, CellHash> newest;
+  newest.reserve(soup.positions.size());
+  std::vector<int> previous;
   for (size_t i = 0; i < soup.positions.size(); ++i) {
     if (!used[i]) continue;
     const Vec3& p = soup.positions[i];
     int match = -1;
-    if (p.allFinite()) {
-      const Cell c = cellOf(p, h);
-      for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-          for (std::int64_t dz = -1; dz <= 1; ++dz) {
-            auto it = grid.find({c.x + dx, c.y + dy, c.z + dz});
-            if (it == grid.end()) continue;
-            for (int w : it->second)
-              if ((match < 0 || w < match) && close(out.mesh.positions[w], p)) match = w;
-          }
+    const Cell c = p.allFinite() ? cellOf(p, h) : Cell{0, 0, 0};
+    for (int n = 0; n < 27 && p.allFinite(); ++n) {
+      auto it = newest.find({c.x + n % 3 - 1, c.y + (n / 3) % 3 - 1, c.z + n / 9 - 1});
+      if (it == newest.end()) continue;
+      for (int w = it->second; w >= 0; w = previous[w])
+        if ((match < 0 || w < match) && close(out.mesh.positions[w], p)) match = w;
     }
     if (match < 0) {
       match = static_cast<int>(out.mesh.positions.size());
       out.mesh.positions.push_back(p);
-      if (p.allFinite()) grid[cellOf(p, h)].push_back(match);
+      previous.push_back(-1);
+      if (p.allFinite()) {
+        auto [it, inserted] = newest.try_emplace(c, match);
+        if (!inserted) {
+          previous[match] = it->second;
+          it->second = match;
+        }
+      }
     }
     out.vertexMap[i] = match;
   }
