@@ -104,13 +104,15 @@ void registerAll() {
     benchmark::RegisterBenchmark("collision", collision)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (long n : kSizes) {
     const long steps = n <= 20000 ? 100 : 20;  // the targets: 20k x 100 steps, 1M x 20 steps
-    for (long skin : {0L, 25L})
+    for (long skin : {0L, 25L}) {
+      if (skin == 0 && n > 100000) continue;  // rebuild-every-step vs skin is measured up to 100k
       benchmark::RegisterBenchmark("solve", solve)
           ->Args({n, steps, skin})
           ->ArgNames({"n", "steps", "skin%h"})
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime()
           ->Iterations(1);
+    }
   }
 }
 

@@ -96,6 +96,47 @@ TEST(SphSolver, FlatPatchWithNormalGravityStaysAtRest) {
   }
 }
 
+TEST(SphSolver, FlatPatchConservesMomentumAndXsphSmooths) {
+  // On a plane the tangent-plane gradients are antisymmetric, so the symmetric pressure
+  // term (5) and XSPH exchange momentum pairwise: sum m v is conserved; XSPH averages
+  // neighbouring velocities, so the velocity spread shrinks faster with it than without.
+  const TriangleSoup patch = test::flatPatch(30);
+  const TriangleIndex surface(patch);
+  ParticleSet in = test::vertexParticles(patch, surface);
+  unsigned state = 12345;
+  auto uniform = [&]() { state = state * 1664525u + 1013904223u; return (state >> 8) / 16777216.0 - 0.5; };
+  for (size_t i = 0; i < in.size(); ++i) {
+    const Vec3& x = in.position[i];
+    const bool inner = std::max(std::abs(x.x()), std::abs(x.y())) < 0.6;
+    const Vec3 v(uniform(), uniform(), 0);
+    in.velocity[i] = inner ? Vec3(0.05 * v) : Vec3(Vec3::Zero());
+  }
+  auto momentumAndSpread = [](const ParticleSet& p, Vec3& momentum) {
+    momentum.setZero();
+    double mass = 0;
+    for (size_t i = 0; i < p.size(); ++i) { momentum += p.mass[i] * p.velocity[i]; mass += p.mass[i]; }
+    double spread = 0;
+    for (size_t i = 0; i < p.size(); ++i) spread += p.mass[i] * (p.velocity[i] - momentum / mass).squaredNorm();
+    return spread;
+  };
+  Vec3 m0;
+  const double spread0 = momentumAndSpread(in, m0);
+  double spread[2];
+  for (int withXsph = 0; withXsph < 2; ++withXsph) {
+    SphParams params = viewParams(10);
+    params.gravity = 0.0;
+    params.soundSpeed = 1.0;  // |v| <= 0.035 c
+    params.xsph = withXsph ? 0.5 : 0.0;
+    SphSolver solver(in, surface, params);
+    solver.run();
+    Vec3 m1;
+    spread[withXsph] = momentumAndSpread(solver.particles(), m1);
+    EXPECT_LT((m1 - m0).norm(), 1e-12) << "xsph " << withXsph;
+  }
+  EXPECT_LT(spread[1], 0.5 * spread0);
+  EXPECT_LT(spread[1], 0.7 * spread[0]);
+}
+
 TEST(SphSolver, SphereHeadOnFollowsProjectedGravity) {
   const TriangleSoup sphere = test::icosphere(5);
   const TriangleIndex surface(sphere);

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Builds hatch_bench (Release) and runs it, printing a table of medians.
+#   scripts/bench.sh [build-dir] [extra benchmark args, e.g. --benchmark_filter=solve]
+# Environment: REPS (default 5) repetitions per benchmark; THREADS (default: all cores).
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${1:-$root/build-bench}"
+shift || true
+reps="${REPS:-5}"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DHATCH_BUILD_BENCHMARKS=ON >/dev/null
+cmake --build "$build" --target hatch_bench -j"$(nproc)" >/dev/null
+json="$build/bench/hatch_bench.json"
+OMP_NUM_THREADS="${THREADS:-$(nproc)}" "$build/bench/hatch_bench" --benchmark_repetitions="$reps" \
+  --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json "$@" >/dev/null
+python3 - "$json" <<'PY'
+import json, sys
+data = json.load(open(sys.argv[1]))
+ctx = data["context"]
+print(f"# {ctx.get('host_name', '')}: {ctx.get('num_cpus')} CPUs, load {ctx.get('load_avg')}, "
+      f"OMP threads as run; medians of {data['benchmarks'][0].get('repetitions', 1)} repetitions")
+cols = ["ms_step", "neigh_ms", "forces_ms", "collide_ms", "rebuilds", "nbrs", "rss_MB"]
+print(f"{'benchmark':46s} {'wall ms':>10s} {'cpu ms':>10s} " + " ".join(f"{c:>10s}" for c in cols))
+for b in data["benchmarks"]:
+    if b.get("aggregate_name") != "median":
+        continue
+    name = b["run_name"].replace("/iterations:1", "").replace("/real_time", "")
+    cells = " ".join(f"{b[c]:10.3f}" if c in b else f"{'':>10s}" for c in cols)
+    print(f"{name:46s} {b['real_time']:10.2f} {b['cpu_time']:10.2f} {cells}")
+PY
