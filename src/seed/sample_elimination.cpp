@@ -74,9 +74,10 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, do
     return kept;
   }
   // Work on a copy in cell order (neighbours close in memory); ties by original index.
-  const CellSortedPoints sorted = sortIntoCells(input, radius);
+  // Cells of 2 x radius: the 2 x 2 x 2 cells nearest a point hold its neighbourhood.
+  const CellSortedPoints sorted = sortIntoCells(input, 2.0 * radius);
   const std::vector<Vec3>& points = sorted.points;
-  const PointGrid grid(points, radius);
+  const PointGrid grid(points, 2.0 * radius);
   const double r2 = radius * radius;
   auto weight = [&](double d2) {  // eq. 1, (1 - d / radius)^alpha with alpha = 8
     const double x = 1.0 - std::sqrt(d2) / radius, x2 = x * x, x4 = x2 * x2;
@@ -87,7 +88,7 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, do
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < m; ++i) {
     double sum = 0.0;
-    grid.forEachNear(points[i], 1, [&](int j) {
+    grid.forEachInOctant(points[i], [&](int j) {
       const double d2 = (points[j] - points[i]).squaredNorm();
       if (j != i && d2 < r2) sum += weight(d2);
     });
@@ -102,7 +103,7 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, do
     const int i = heap.top();
     heap.pop();
     alive[i] = 0;
-    grid.forEachNear(points[i], 1, [&](int j) {
+    grid.forEachInOctant(points[i], [&](int j) {
       if (!alive[j]) return;
       const double d2 = (points[j] - points[i]).squaredNorm();
       if (d2 < r2) {
