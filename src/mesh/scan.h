@@ -53,8 +53,9 @@ Scan scanStl(const std::string& path, std::string_view bytes);
 RawMesh readWithOpenMesh(const std::string& path, const std::string& bytes, MeshFormat format, bool binary);
 
 // Splits polygons into triangles with the original vertex indices and winding.
-// Triangles: as they are. Convex polygons (in the plane of their Newell normal): a fan
-// from the first vertex. Non-convex: ear clipping in that plane, falling back to a fan
+// Triangles: as they are. Strictly convex polygons (in the plane of their Newell
+// normal): a fan from the first vertex. Others (non-convex, or with flat corners
+// that a fan would turn into zero-area triangles): ear clipping in that plane, falling back to a fan
 // for what remains if no ear is found (self-intersecting input). Repeated consecutive
 // indices are removed first; returns false (nothing appended) if fewer than 3 remain.
 bool triangulatePolygon(const std::vector<Vec3>& positions, const std::vector<int>& polygon,

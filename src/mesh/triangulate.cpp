@@ -1,5 +1,5 @@
 // Polygon triangulation for the loader (contract in scan.h).
-// Convex polygons get a fan from their first vertex; others ear clipping in the
+// Strictly convex polygons get a fan from their first vertex; others ear clipping in the
 // plane of the Newell normal, O(n^2), which is plenty for the polygons mesh files
 // hold. Both keep the polygon's winding in every triangle.
 
@@ -38,31 +38,44 @@ double cross2(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
 
-bool isConvex(const std::vector<Vec2>& q) {
+// Strictly convex: a fan of it has no zero-area triangle. Flat corners (collinear
+// neighbours, e.g. a T-junction vertex on an edge) go to ear clipping instead.
+bool isStrictlyConvex(const std::vector<Vec2>& q, double flat) {
   for (size_t i = 0; i < q.size(); ++i)
-    if (cross2(q[i], q[(i + 1) % q.size()], q[(i + 2) % q.size()]) < 0) return false;
+    if (cross2(q[i], q[(i + 1) % q.size()], q[(i + 2) % q.size()]) <= flat) return false;
   return true;
+}
+
+// Cross products below this count as zero: 1e-12 of the polygon's squared extent
+// (rounding makes flat corners of a rotated polygon slightly convex or reflex).
+double flatThreshold(const std::vector<Vec2>& q) {
+  Vec2 lo = q[0], hi = q[0];
+  for (const Vec2& p : q) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return 1e-12 * (hi - lo).squaredNorm();
 }
 
 // Inside or on the boundary (a vertex on the ear's diagonal blocks the ear too),
 // except at the ear's own corners.
-bool blocksEar(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c) {
+bool blocksEar(const Vec2& p, const Vec2& a, const Vec2& b, const Vec2& c, double flat) {
   if (p == a || p == b || p == c) return false;
-  return cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0;
+  return cross2(a, b, p) >= -flat && cross2(b, c, p) >= -flat && cross2(c, a, p) >= -flat;
 }
 
 // Ear clipping over the counter-clockwise polygon `q` (indices into `poly`).
-void earClip(const std::vector<Vec2>& q, const std::vector<int>& poly, std::vector<Tri>& out) {
+void earClip(const std::vector<Vec2>& q, const std::vector<int>& poly, double flat, std::vector<Tri>& out) {
   std::vector<size_t> ring(q.size());
   for (size_t i = 0; i < ring.size(); ++i) ring[i] = i;
   while (ring.size() > 3) {
     bool clipped = false;
     for (size_t k = 0; k < ring.size() && !clipped; ++k) {
       const size_t a = ring[(k + ring.size() - 1) % ring.size()], b = ring[k], c = ring[(k + 1) % ring.size()];
-      if (cross2(q[a], q[b], q[c]) <= 0) continue;  // reflex or flat corner
+      if (cross2(q[a], q[b], q[c]) <= flat) continue;  // reflex or flat corner
       bool empty = true;
       for (size_t r : ring)
-        if (r != a && r != b && r != c && blocksEar(q[r], q[a], q[b], q[c])) { empty = false; break; }
+        if (r != a && r != b && r != c && blocksEar(q[r], q[a], q[b], q[c], flat)) { empty = false; break; }
       if (!empty) continue;
       out.push_back({poly[a], poly[b], poly[c]});
       ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(k));
@@ -90,10 +103,11 @@ bool triangulatePolygon(const std::vector<Vec3>& positions, const std::vector<in
   const Vec3 n = newellNormal(positions, poly);
   std::vector<Vec2> q;
   if (n.squaredNorm() > 0) q = project(positions, poly, n);
-  if (q.empty() || isConvex(q)) {
+  const double flat = q.empty() ? 0.0 : flatThreshold(q);
+  if (q.empty() || isStrictlyConvex(q, flat)) {
     for (size_t k = 1; k + 1 < poly.size(); ++k) out.push_back({poly[0], poly[k], poly[k + 1]});
   } else {
-    earClip(q, poly, out);
+    earClip(q, poly, flat, out);
   }
   return true;
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -147,6 +148,44 @@ TEST(LoadMesh, PolygonsAreTriangulatedWithTheirWindingAndArea) {
       area[t[0] < 4 ? 0 : t[0] < 9 ? 1 : 2] += 0.5 * a.z();
     }
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(area[k], areas[k], 1e-12) << f.name << " polygon " << k;
+  }
+}
+
+TEST(LoadMesh, PolygonsInAnyPlaneAndWithFlatCornersTriangulateWithoutLosingArea) {
+  // The L-shaped hexagon (area 3) and a unit square with its edge midpoints (flat corners, area 1),
+  // each forwards and backwards, rotated into a tilted plane.
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(2.0, Vec3::UnitX())).toRotationMatrix();
+  const std::vector<std::vector<Vec2>> shapes = {
+      {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
+      {{0, 0}, {0.5, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0.5, 1}, {0, 1}, {0, 0.5}}};
+  const double areas[] = {3.0, 1.0};
+  std::vector<Vec3> v;
+  Polygons polys;
+  for (int reverse = 0; reverse < 2; ++reverse)
+    for (const auto& shape : shapes) {
+      std::vector<int> poly;
+      for (const Vec2& q : shape) {
+        poly.push_back(static_cast<int>(v.size()));
+        v.push_back(rot * Vec3(q.x(), q.y(), 0) + Vec3(5, -3, 2));
+      }
+      if (reverse) std::reverse(poly.begin(), poly.end());
+      polys.push_back(poly);
+    }
+  const std::string dir = tempDir("mesh-tilted");
+  for (const IndexedFormat& f : indexedFormats()) {
+    LoadReport r;
+    TriangleSoup got = loadMesh(writeFixture(dir, std::string("tilted_") + f.name + f.ext, f.bytes(v, polys)), &r);
+    EXPECT_EQ(r.degenerateDropped, 0u) << f.name;
+    ASSERT_EQ(got.triangles.size(), 2u * (4 + 6)) << f.name;
+    std::vector<double> area(4, 0.0);
+    for (const Tri& t : got.triangles) {
+      const size_t p = t[0] < 6 ? 0 : t[0] < 14 ? 1 : t[0] < 20 ? 2 : 3;
+      const Vec3 normal = rot * Vec3(0, 0, p < 2 ? 1 : -1);  // reversed polygons face the other way
+      const Vec3 a = areaVector(got, t);
+      EXPECT_GT(a.dot(normal), 1e-9) << f.name << ": every triangle non-degenerate and wound like its polygon";
+      area[p] += 0.5 * a.norm();
+    }
+    for (size_t p = 0; p < 4; ++p) EXPECT_NEAR(area[p], areas[p % 2], 1e-12) << f.name << " polygon " << p;
   }
 }
 

@@ -8,8 +8,9 @@
 // the file's model units, in double precision for OBJ, OFF and PLY (parsed by
 // the loader's own validation pass; OpenMesh's readers deliver floats) and as the
 // file's floats for STL, whose reader shares exactly equal positions.
-// Polygons are triangulated: a fan from the first vertex when convex in the plane
-// of their Newell normal, ear clipping otherwise; winding is kept.
+// Polygons are triangulated: a fan from the first vertex when strictly convex in
+// the plane of their Newell normal, ear clipping otherwise (non-convex, or flat
+// corners); winding is kept.
 // Dropped: degenerate triangles (a repeated index, or zero area: |cross| <= 1e-12
 // of the longest edge squared) and, unless LoadOptions says otherwise, duplicates
 // (the same three indices as an earlier triangle, in any order or winding);
