@@ -73,6 +73,7 @@ class LineHatcher {
   double step_ = 1.0;      // drawing units per step
   double maxModelStep_ = 1.0;
   double maxArc_ = 1.0;
+  double minGap_ = 0.0;    // d_test never below 1.5 pen widths: converging lines stop before they merge
   int nextLine_ = 0;
   long stops_[kStops] = {0, 0, 0, 0, 0, 0};
   std::deque<std::vector<LineSample>> queue_;  // accepted lines whose neighbours are still to seed
@@ -87,6 +88,7 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ct
   const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * boundsDiagonal(ctx.soup);
   maxModelStep_ = 0.5 * spacing;
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
+  minGap_ = 1.5 * ctx.mm(p.penWidth);
 }
 
 // Normal and tone first (cheap); the field only where the pass could draw.
@@ -147,7 +149,8 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
     Stop stop = advance(cur, pass, next);
     const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
     if (stop == kStops &&
-        grid.near(next.xy, ctx_.params.testRatio * dsepAt(pass, next.tone), line, sign * (arc + moved), gap))
+        grid.near(next.xy, std::max(ctx_.params.testRatio * dsepAt(pass, next.tone), minGap_), line,
+                  sign * (arc + moved), gap))
       stop = kNear;
     if (stop == kStops) {
       stagnant = moved < 0.02 * step_ ? stagnant + 1 : 0;  // e.g. heading straight at the eye

@@ -128,6 +128,10 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
       dark[i] = d;
     }
   Quality q;
+  double length = 0.0;
+  for (const Stroke& st : ill.hatch.strokes)
+    for (size_t i = 1; i < st.points.size(); ++i) length += (st.points[i] - st.points[i - 1]).norm();
+  q.meanStroke = ill.hatch.strokes.empty() ? 0.0 : length / ill.hatch.strokes.size() / params.unitsPerMm;
   // Ink off the silhouette: ink farther than one thick stroke width from the model.
   const int R = static_cast<int>(std::ceil(std::max(params.silhouetteWidth, params.penWidth) * params.unitsPerMm * ppu)) + 1;
   double inkTotal = 0, inkOff = 0, inkOn = 0, area = 0;
@@ -185,8 +189,8 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
 std::string describe(const Quality& q) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "spearman %.3f  ink_off %.4f  coherence %.3f (hatch %.3f)  ink_area %.3f  level_ink h %.3f m %.3f s %.3f sil %.3f",
-                q.spearman, q.inkOff, q.coherence, q.hatchCoherence, q.inkArea, q.levelInk[0], q.levelInk[1], q.levelInk[2], q.levelInk[3]);
+                "spearman %.3f  ink_off %.4f  coherence %.3f (hatch %.3f)  stroke %.1f mm  ink_area %.3f  level_ink h %.3f m %.3f s %.3f sil %.3f",
+                q.spearman, q.inkOff, q.coherence, q.hatchCoherence, q.meanStroke, q.inkArea, q.levelInk[0], q.levelInk[1], q.levelInk[2], q.levelInk[3]);
   return buf;
 }
 

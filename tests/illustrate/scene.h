@@ -55,6 +55,7 @@ struct Quality {
   double coherence = 0.0;     // ink-weighted mean structure-tensor coherence of the ink
   double hatchCoherence = 0.0;  // the same, of the hatch layer (direction field) alone
   double inkArea = 0.0;       // inked area / visible model area
+  double meanStroke = 0.0;    // mean length of the hatch layer's strokes, mm (stroke continuity)
   double levelInk[4] = {0, 0, 0, 0};  // mean ink coverage per tone level (from the Lambert cosine)
 };
 // Measures the drawing against the headlight Lambertian darkness of the scene.

@@ -8,7 +8,8 @@
 //   The model step is chosen so one step moves about lineStep in the drawing (at
 //   most half the particle spacing). Each sample is projected with Camera::toDrawing.
 //   Spacing (drawing units): a line starts only where no line of its family is
-//   closer than d_sep and stops where one is closer than d_test = testRatio x d_sep
+//   closer than d_sep and stops where one is closer than d_test = max(testRatio x d_sep,
+//   1.5 x penWidth: converging lines stop before their ink merges into a blot)
 //   (a uniform drawing grid answers the queries). Passes, in order:
 //   continuousTone (default; Jobard & Lefer's variable density):
 //     1. direction field, d_sep from 1.5 x spacing at theta1 to spacing / 2 at theta2
