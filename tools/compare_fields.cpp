@@ -60,7 +60,7 @@ double smoothness(const std::vector<Vec3>& pos, const std::vector<Vec3>& dir) {
   double sum = 0;
   long n = 0;
   for (size_t i = 0; i < pos.size(); ++i) {
-    size_t idx[7];
+    unsigned idx[7];
     double d2[7];
     size_t found = tree.knnSearch(pos[i].data(), 7, idx, d2);
     for (size_t k = 0; k < found; ++k) {
