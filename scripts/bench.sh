@@ -17,11 +17,13 @@ import json, sys
 data = json.load(open(sys.argv[1]))
 ctx = data["context"]
 print(f"# {ctx.get('host_name', '')}: {ctx.get('num_cpus')} CPUs, load {ctx.get('load_avg')}, "
-      f"OMP threads as run; medians of {data['benchmarks'][0].get('repetitions', 1)} repetitions")
+      f"medians of {data['benchmarks'][0].get('repetitions', 1)} repetitions; times per step are wall")
 cols = ["ms_step", "neigh_ms", "forces_ms", "collide_ms", "rebuilds", "nbrs", "rss_MB"]
 print(f"{'benchmark':46s} {'wall ms':>10s} {'cpu ms':>10s} " + " ".join(f"{c:>10s}" for c in cols))
+# Medians when repeated (REPS > 1), else the single runs.
+want = "median" if any(b.get("aggregate_name") == "median" for b in data["benchmarks"]) else None
 for b in data["benchmarks"]:
-    if b.get("aggregate_name") != "median":
+    if b.get("aggregate_name") != want:
         continue
     name = b["run_name"].replace("/iterations:1", "").replace("/real_time", "")
     cells = " ".join(f"{b[c]:10.3f}" if c in b else f"{'':>10s}" for c in cols)
