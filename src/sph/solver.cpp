@@ -225,7 +225,8 @@ void SphSolver::step() {
   m.report.steps += 1;
   m.dirty = true;
   m.updateNeighbours();
-  // Forces from the state at t (pressure from eq. 4 at the end of the last step): continuity (3), pressure (5) + gravity, Euler updates (3, 6), XSPH.
+  // Forces from the state at t (pressure from eq. 4 at the end of the last step):
+  // continuity (3), pressure (5) + gravity, explicit Euler updates (3, 6), then XSPH.
   auto t0 = Clock::now();
   eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel, m.pairW);
 #pragma omp parallel for schedule(static)
@@ -246,6 +247,7 @@ void SphSolver::step() {
   m.checkDensity();
   equationOfState(s, m.report.soundSpeed, m.params.rho0);  // eq. (4) for the new densities
   m.measureAlignment();
+  // Eq. (7) on the collided positions (the list is exact to within this step's motion).
   if (m.params.sphNormals) sphNormal(s, m.neighbours, m.kernel, m.sphNormals);
 }
 
