@@ -303,6 +303,25 @@ TEST(LoadMesh, ObjExtrasAndOffVariantsRead) {
   EXPECT_EQ(b.positions[3], Vec3(1, 1, 0));
 }
 
+TEST(LoadMesh, PrintsNothing) {
+  // OpenMesh's readers write warnings to stdout/stderr (a missing material library, unknown keywords): silenced.
+  const std::string dir = tempDir("mesh-quiet");
+  const std::string obj = "mtllib missing.mtl\nusemtl nothing\nweird keyword\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  TriangleSoup a = loadMesh(writeFixture(dir, "noisy.obj", obj));
+  std::string wuson = dataPath("wuson_soup.ply");
+  if (!wuson.empty()) loadMesh(wuson);
+  try {
+    loadMesh(writeFixture(dir, "bad.off", "OFF\n3 1 0\n0 0 0\n"));
+  } catch (const Error&) {
+  }
+  const std::string out = testing::internal::GetCapturedStdout(), err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(a.triangles.size(), 1u);
+  EXPECT_EQ(out, "");
+  EXPECT_EQ(err, "");
+}
+
 TEST(LoadMesh, PlyWithExtraPropertiesAndElements) {
   const std::string dir = tempDir("mesh-ply-extra");
   const std::string ply =
