@@ -33,7 +33,7 @@ struct Scan {
   size_t faces = 0;             // face records (polygons count once; STL: facets)
   std::vector<Vec3> positions;  // exact coordinates in file order; empty for STL (float format)
   bool binary = false;          // binary PLY / binary STL
-  std::string normalized;       // if not empty: the text OpenMesh reads instead of the bytes
+  std::string normalized;       // if not empty: the copy OpenMesh reads instead of the bytes
 };
 
 // A polygon soup as OpenMesh's reader delivered it: original vertex indices.
@@ -66,7 +66,7 @@ bool triangulatePolygon(const std::vector<Vec3>& positions, const std::vector<in
 [[noreturn]] void failInput(const std::string& path, const std::string& cause, long line = 0,
                             std::int64_t offset = -1);
 
-// Iterates over the lines of a text buffer ("\n", "\r\n" or "\r\n"-less last line).
+// Iterates over the lines of a text buffer: "\n" or "\r\n" endings, the last line may have none.
 class LineReader {
  public:
   explicit LineReader(std::string_view text) : text_(text) {}
