@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
 };
@@ -32,11 +32,11 @@ std::string slurp(const fs::path& p) {
 }
 
 // Runs hatch with `args`; captures stdout and stderr through files.
-Run hatch(const std::string& args, const std::string& dir) {
+CliRun hatch(const std::string& args, const std::string& dir) {
   std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
   std::string cmd = std::string(HATCH_BINARY) + " " + args + " >" + out + " 2>" + err;
   int status = std::system(cmd.c_str());
-  Run r;
+  CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
@@ -51,7 +51,7 @@ const char* kFast = " --particles 1500 --steps 5";
 
 TEST(Cli, HelpDocumentsOptionsWithDefaults) {
   std::string dir = test::tempDir("cli");
-  Run r = hatch("--help", dir);
+  CliRun r = hatch("--help", dir);
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"--view", "--up", "--eye", "--fov", "--ortho", "--size", "--dpi", "--threads", "--stats",
                           "--camera-out", "--particles", "--steps", "--dt", "--kernel", "--field", "--theta1",
@@ -69,7 +69,7 @@ TEST(Cli, BadUsageExitsTwoWithOneLineAndNoFile) {
                                   model + " -o " + dir + "/a.svg --layers hatch,paint",
                                   model + " -o " + dir + "/a.svg --theta1 0.2 --theta2 0.5",
                                   model + " -o " + dir + "/a.xyz"}) {
-    Run r = hatch(args, dir);
+    CliRun r = hatch(args, dir);
     EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(dir + "/a.svg")) << args;
@@ -81,7 +81,7 @@ TEST(Cli, BadInputExitsOneNamingTheFileAndKeepsExistingOutput) {
   writeText(dir + "/garbage.obj", "v 0 0 0\nv 1 0 x\nf 1 2 3\n");
   writeText(dir + "/keep.svg", "precious");
   for (const std::string& model : {dir + "/missing.obj", dir + "/garbage.obj", dir + "/model.abc"}) {
-    Run r = hatch(model + " -o " + dir + "/keep.svg", dir);
+    CliRun r = hatch(model + " -o " + dir + "/keep.svg", dir);
     EXPECT_EQ(r.code, 1) << model << "\n" << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(fs::path(model).filename().string()), std::string::npos) << r.err;
@@ -125,7 +125,7 @@ double jsonNumber(const std::string& json, const std::string& key) {
 void checkCameraContract(const std::string& extra) {
   std::string dir = test::tempDir("cli");
   writeText(dir + "/tri.obj", "v -1 -0.5 0.2\nv 1.2 -0.3 -0.1\nv 0.1 1 0\nf 1 2 3\n");
-  Run r = hatch(dir + "/tri.obj -o " + dir + "/tri.svg --layers outline --camera-out " + dir + "/cam.json " + extra +
+  CliRun r = hatch(dir + "/tri.obj -o " + dir + "/tri.svg --layers outline --camera-out " + dir + "/cam.json " + extra +
                     " --particles 200 --steps 1",
                 dir);
   ASSERT_EQ(r.code, 0) << r.err;
@@ -155,8 +155,8 @@ TEST(Cli, CameraOutMatchesTheDrawingEye) { checkCameraContract("--eye 0.3,0.2,5 
 TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
   std::string dir = test::tempDir("cli");
   std::string model = test::dataPath("spot.obj");
-  Run one = hatch(model + " -o " + dir + "/t1.svg --threads 1 --stats" + kFast, dir);
-  Run two = hatch(model + " -o " + dir + "/t2.svg --threads 2" + kFast, dir);
+  CliRun one = hatch(model + " -o " + dir + "/t1.svg --threads 1 --stats" + kFast, dir);
+  CliRun two = hatch(model + " -o " + dir + "/t2.svg --threads 2" + kFast, dir);
   ASSERT_EQ(one.code, 0) << one.err;
   ASSERT_EQ(two.code, 0) << two.err;
   EXPECT_EQ(slurp(dir + "/t1.svg"), slurp(dir + "/t2.svg"));
@@ -170,11 +170,11 @@ TEST(Cli, WritesPdfPngAndFrames) {
   std::string dir = test::tempDir("cli");
   std::string model = test::dataPath("spot.obj");
   for (const char* ext : {"pdf", "png"}) {
-    Run r = hatch(model + " -o " + dir + "/s." + ext + kFast, dir);
+    CliRun r = hatch(model + " -o " + dir + "/s." + ext + kFast, dir);
     EXPECT_EQ(r.code, 0) << r.err;
     EXPECT_GT(fs::file_size(dir + "/s." + ext), 1000u);
   }
-  Run r = hatch(model + " -o " + dir + "/f.svg --frames 2 --particles 1500 --steps 4", dir);
+  CliRun r = hatch(model + " -o " + dir + "/f.svg --frames 2 --particles 1500 --steps 4", dir);
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(fs::exists(dir + "/f-0002.svg"));
   EXPECT_TRUE(fs::exists(dir + "/f-0004.svg"));

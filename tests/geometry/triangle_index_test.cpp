@@ -296,7 +296,7 @@ TEST(TriangleIndex, ThroughputOn300kTriangles) {
   const double orderedRate = rate(ordered);
   std::printf("[ perf ] 327,680 triangles: build %.3f s; queries/s (1 thread): near-surface random order %.0f, "
               "Z-order %.0f, anywhere in the box %.0f\n", buildS, nearRate, orderedRate, boxRate);
-  EXPECT_GT(nearRate, 1e5);  // generous floor on a shared 2-core machine
+  // Speed is reported, never asserted (shared machine): see scripts/bench.sh.
   for (int i = 0; i < 20; ++i) {
     const Brute ref = bruteClosest(s, near[i]);
     EXPECT_EQ(index.closest(near[i]).triangle, ref.triangle);

@@ -306,6 +306,51 @@ TEST(SeedParticles, LevelChoice) {
   EXPECT_EQ(chooseLoopLevel(control, p), 3);
 }
 
+// Uniform mode Loop-refines a coarse input before sampling: icosphere(1) (edges
+// about 0.65) at 15000 particles (spacing about 0.031) needs several levels; the
+// refined longest edge ends up about one target spacing. The particles are
+// projected back: on the input's own triangles, not on the (shrunken) refined surface.
+TEST(SeedParticles, UniformRefinesCoarseInputAndProjectsBack) {
+  const TriangleSoup s = test::icosphere(1);
+  const TriangleIndex index(s);
+  const RefinedMesh control = loopControlMesh(s, 1e-6);
+  const double a = area(s), d = poissonSpacing(a, 15000);
+  const int level = uniformLoopLevel(control, 15000, a);
+  const RefinedMesh refined = loopRefine(s, level, 1e-6);
+  std::printf("[ seed ] icosphere(1), 15000 particles: Loop level %d, longest edge %.4f -> %.4f, spacing %.4f, "
+              "%zu refined faces\n", level, longestEdge(control), longestEdge(refined), d, refined.triangles.size());
+  EXPECT_GE(level, 1);
+  EXPECT_LE(longestEdge(refined), 1.5 * d);
+  EXPECT_GT(longestEdge(refined), 0.3 * d);
+  EXPECT_LE(static_cast<double>(refined.triangles.size()), kUniformRefinedFaces * 15000);
+  SeedParams p;
+  p.particles = 15000;
+  const ParticleSet ps = seedParticles(s, index, p);
+  EXPECT_EQ(ps.size(), 15000u);
+  expectValidParticles(ps, s, index, "icosphere(1) uniform");
+  // expectValidParticles checked every particle is on its input triangle (1e-9 of the
+  // diagonal); that is the projection's doing: the refined vertices themselves are
+  // well off the input (Loop smoothing shrinks the polyhedron).
+  double off = 0.0;
+  for (const Vec3& v : refined.positions) off = std::max(off, index.closest(v).distance);
+  std::printf("[ seed ] icosphere(1): refined vertices up to %.4f off the input\n", off);
+  EXPECT_GT(off, 1e-3);
+  // Even though the projection moves points by up to a few spacings' worth of
+  // shrinkage, neighbours move together: the set stays Poisson-disk on the input.
+  const std::vector<double> nn = nearestNeighbour(ps.position);
+  double mean = 0.0;
+  for (double x : nn) mean += x / nn.size();
+  const double lo = *std::min_element(nn.begin(), nn.end());
+  std::printf("[ seed ] icosphere(1) projected NN distance: min/mean %.3f, min/d %.3f, mean/d %.3f\n", lo / mean,
+              lo / d, mean / d);
+  EXPECT_GT(lo / mean, 0.6);
+  EXPECT_GT(mean / d, 0.65);
+  EXPECT_LT(mean / d, 1.0);
+  // Level bounds: zero particles throws, a fine input needs no level.
+  EXPECT_THROW(uniformLoopLevel(control, 0, a), Error);
+  EXPECT_EQ(uniformLoopLevel(control, 5, a), 0);
+}
+
 // Timings for the report: run with --gtest_also_run_disabled_tests.
 TEST(SeedTiming, DISABLED_RealModel) {
   const std::string path = test::sharedDataPath("bunny.off");

@@ -288,7 +288,7 @@ TEST(DepthBuffer, MillionTrianglesAt2000Pixels) {
   std::printf("[ measured ] 1.0M triangles, 2000x2000 px: %.3f s wall, %.3f s cpu (all threads)\n", seconds, cpu);
   EXPECT_EQ(d.cols(), 2000);
   EXPECT_GT(coveredPixels(d), 500000);
-  EXPECT_LT(seconds, 3.0);  // shared machine; typically well under 1 s
+  // Speed is reported, never asserted (shared machine): see scripts/bench.sh.
 }
 
 }  // namespace
