@@ -98,6 +98,29 @@ int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params) {
   return level;
 }
 
+double longestEdge(const RefinedMesh& mesh) {
+  double longest2 = 0.0;
+  for (const Tri& f : mesh.triangles)
+    for (int k = 0; k < 3; ++k)
+      longest2 = std::max(longest2, (mesh.positions[f[(k + 1) % 3]] - mesh.positions[f[k]]).squaredNorm());
+  return std::sqrt(longest2);
+}
+
+int uniformLoopLevel(const RefinedMesh& control, int particles, double totalArea) {
+  if (particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
+  const double spacing = poissonSpacing(totalArea, particles), longest = longestEdge(control);
+  const double faces = double(control.triangles.size());
+  auto fits = [&](int l) { return loopVertexCount(control, l) <= kMaxRefinedVertices; };
+  // Each Loop step about halves every edge: the smallest level taking the longest
+  // edge to the spacing, within the oversample cap on the refined face count.
+  int level = 0;
+  while (longest / std::ldexp(1.0, level) > spacing &&
+         faces * std::ldexp(1.0, 2 * (level + 1)) <= kUniformRefinedFaces * particles && fits(level + 1))
+    ++level;
+  if (level == 0 && longest > spacing && fits(1)) level = 1;  // coarser than the spacing: refine once at least
+  return level;
+}
+
 namespace {
 
 // SeedingMode::Loop, the paper: every Loop-refined vertex, projected onto the input.
@@ -119,23 +142,32 @@ ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, con
   return ps;
 }
 
-// SeedingMode::Uniform: even candidates on the input triangles, thinned to a
-// Poisson-disk set of exactly `particles`; each particle's area is A / N.
+// SeedingMode::Uniform: Loop-refine the input (uniformLoopLevel), draw even
+// candidates by area on the refined triangles, thin them to a Poisson-disk set of
+// exactly `particles`, project the kept ones onto the input; each particle's area is
+// A / N (A the input's area).
 ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
                         double totalArea) {
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
   if (params.particles > kMaxUniformParticles)
     throw Error(Error::Kind::Usage, "", "seeding: at most " + std::to_string(kMaxUniformParticles) +
                                             " particles in uniform mode (asked for " + std::to_string(params.particles) + ")");
+  const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
+  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
+  RefinedMesh refined = detail::loopRefineControl(control, uniformLoopLevel(control, params.particles, totalArea));
+  const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles)};
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
-  const detail::AreaSamples cand = detail::sampleByArea(soup, count, params.seed);
-  const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, totalArea, params.seed);
-  ParticleSet ps = emptyParticles(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) {
-    ps.position[k] = cand.position[ids[k]];
-    ps.triangle[k] = cand.triangle[ids[k]];
-    ps.normal[k] = surface.normal(ps.triangle[k]);
-    ps.mass[k] = kRho0 * totalArea / double(ids.size());
+  const detail::AreaSamples cand = detail::sampleByArea(fine, count, params.seed);
+  const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, soupArea(fine), params.seed);
+  std::vector<Vec3> kept(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) kept[k] = cand.position[ids[k]];
+  const std::vector<SurfacePoint> proj = projectOntoSurface(kept, surface);
+  ParticleSet ps = emptyParticles(proj.size());
+  for (size_t k = 0; k < proj.size(); ++k) {
+    ps.position[k] = proj[k].position;
+    ps.triangle[k] = proj[k].triangle;
+    ps.normal[k] = surface.normal(proj[k].triangle);
+    ps.mass[k] = kRho0 * totalArea / double(proj.size());
   }
   ps.spacing = std::sqrt(totalArea / double(ps.size()));
   return ps;
