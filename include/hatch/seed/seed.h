@@ -101,9 +101,11 @@ double poissonSpacing(double totalArea, int particles);
 // surface off the input (inwards on convex parts), so each kept point is then
 // projected with surface.closest, which gives its position, triangle and normal.
 // Candidates are drawn by area, not taken from the refined vertices, because vertex
-// density follows the input's triangle density; the projection distorts distances
-// only by the refined surface's small distance to the input, so the set stays even
-// (seed_test measures it). Mass rho0 x A / N, A the INPUT area (the set is even, so
+// density follows the input's triangle density. The projection moves neighbours
+// together but compresses the set where the refined surface bends away from a
+// coarse input face: on icosphere(1) at 15000 particles (refined vertices up to 2.7
+// spacings off the input) the minimum NN distance drops from 0.58 d to 0.53 d, and
+// the uneven sphere's halves differ by 3% in density (1% without Loop), seed_test. Mass rho0 x A / N, A the INPUT area (the set is even, so
 // every particle covers about the same area). Loop: every vertex of the Loop
 // level chosen by chooseLoopLevel, projected with surface.closest; mass rho0 x a
 // third of the incident refined-triangle areas (on the projected positions).
