@@ -36,9 +36,7 @@ endfunction()
 
 set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render)
 foreach(m IN LISTS HATCH_MODULES)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)  # guard while stages are being written
-    add_subdirectory(src/${m})
-  endif()
+  add_subdirectory(src/${m})
 endforeach()
 
 add_library(hatch_all INTERFACE)
@@ -53,7 +51,7 @@ if(HATCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(HATCH_BUILD_BENCHMARKS AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(HATCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
