@@ -90,11 +90,16 @@ void compare(const std::string& path, const hatch::SeedParams& seed, const hatch
   } catch (const std::exception&) {
     haveCurvature = false;
   }
+  auto cell = [&](double v) {
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+    return haveCurvature ? std::string(buf) : std::string("-");
+  };
   std::printf("| %s | %zu | %.1f | %s | %.1f | %.1f | %s |%s\n", std::filesystem::path(path).filename().c_str(),
               fluid.size(), meanAngle(fluid.velocity, projected.velocity),
-              haveCurvature ? std::to_string(meanAngle(fluid.velocity, curvature.velocity)).substr(0, 4).c_str() : "-",
-              smoothness(fluid.position, fluid.velocity), smoothness(projected.position, projected.velocity),
-              haveCurvature ? std::to_string(smoothness(curvature.position, curvature.velocity)).substr(0, 4).c_str() : "-",
+              cell(meanAngle(fluid.velocity, curvature.velocity)).c_str(), smoothness(fluid.position, fluid.velocity),
+              smoothness(projected.position, projected.velocity),
+              cell(smoothness(curvature.position, curvature.velocity)).c_str(),
               solver.report().sloshing ? " (sloshing)" : "");
 }
 
