@@ -26,14 +26,17 @@ struct LineSample {
   double coherence = 0.0;
 };
 
+enum class Follow { Direction, Cross, Contour };
+
 struct Pass {
   const char* name;
-  bool cross;           // cross field (else direction field)
+  Follow follow;        // the direction field, the cross field or the contour tangent n x v
   double dsep;          // drawing units: d_sep at tone theta2 and darker
   double dsepLight;     // drawing units: d_sep at tone theta1 (continuous tone; = dsep otherwise)
   ToneLevel minLevel;   // the pass draws where tone.level >= minLevel
-  int grid;             // 0: direction-field lines, 1: cross-field lines
+  int grid;             // 0: direction-field lines, 1: cross-field lines, 2: contour lines
   Layer* layer;
+  bool thick;           // thick strokes (emitStroke), else tapered pen strokes
 };
 
 struct PassCounts {
@@ -83,7 +86,7 @@ class LineHatcher {
 LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ctx_(ctx), out_(out) {
   const IllustrationParams& p = ctx.params;
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
-  for (int g = 0; g < 2; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
+  for (int g = 0; g < 3; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
   step_ = std::max(1e-6, std::min(ctx.mm(p.lineStep), 0.5 * finest));
   const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * boundsDiagonal(ctx.soup);
   maxModelStep_ = 0.5 * spacing;
@@ -100,9 +103,18 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle);
   s.tone = toneAt(sp.position, n, ctx_.camera, ctx_.params);
   if (s.tone.level < pass.minLevel) return s;
+  if (pass.follow == Follow::Contour) {
+    // The contour tangent: perpendicular to the normal and to the view, so it projects
+    // along the silhouette and the view cosine d is stationary along it on a sphere.
+    const Vec3 c = n.cross(ctx_.camera.viewDirection(sp.position));
+    const double len = c.norm();
+    s.coherence = len > 1e-9 ? 1.0 : 0.0;
+    if (len > 1e-9) s.dir = c / len;
+    return s;
+  }
   const FieldFrame f = ctx_.field.fieldAt(sp.position, n);
   s.coherence = f.coherence;
-  s.dir = pass.cross ? f.cross : f.direction;
+  s.dir = pass.follow == Follow::Cross ? f.cross : f.direction;
   return s;
 }
 
@@ -233,28 +245,12 @@ void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pa
   }
 }
 
-// Silhouette-band runs go thick to the silhouette layer, the rest tapered to the pass's layer.
+// Contour lines go thick to the silhouette layer, hatching lines whole and tapered to
+// the pass's layer (they cross the silhouette band thin, up to the contour).
 void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
   std::vector<Vec2> xy(line.size());
   for (size_t i = 0; i < line.size(); ++i) xy[i] = line[i].xy;
-  const std::vector<double> widths = taperedWidths(xy, ctx_.mm(ctx_.params.penWidth), ctx_.params);
-  size_t begin = 0;
-  while (begin + 1 < line.size()) {
-    const bool thick = line[begin].tone.level == ToneLevel::Silhouette;
-    size_t end = begin + 1;
-    while (end < line.size() && (line[end].tone.level == ToneLevel::Silhouette) == thick) ++end;
-    const size_t last = std::min(end, line.size() - 1);  // pieces share their boundary sample
-    std::vector<Vec2> pts(xy.begin() + begin, xy.begin() + last + 1);
-    if (thick) {
-      emitStroke(out_.silhouette, pts, true, false, ctx_.params);
-    } else if (pts.size() >= 2) {
-      Stroke s;
-      s.points = std::move(pts);
-      s.widths.assign(widths.begin() + begin, widths.begin() + last + 1);
-      pass.layer->strokes.push_back(std::move(s));
-    }
-    begin = last;
-  }
+  emitStroke(*pass.layer, xy, pass.thick, !pass.thick, ctx_.params);
 }
 
 void LineHatcher::run() {
@@ -262,13 +258,17 @@ void LineHatcher::run() {
   const double s = ctx_.mm(p.spacing), c = ctx_.mm(p.crossSpacing);
   std::vector<Pass> passes;
   if (p.continuousTone) {
-    passes = {{"hatch", false, 0.5 * s, 1.5 * s, ToneLevel::Midtone, 0, &out_.hatch},
-              {"cross", true, c, c, ToneLevel::Shadow, 1, &out_.cross}};
+    passes = {{"hatch", Follow::Direction, 0.5 * s, 1.5 * s, ToneLevel::Midtone, 0, &out_.hatch, false},
+              {"cross", Follow::Cross, c, c, ToneLevel::Shadow, 1, &out_.cross, false}};
   } else {
-    passes = {{"hatch", false, s, s, ToneLevel::Midtone, 0, &out_.hatch},
-              {"hatch_shadow", false, 0.5 * s, 0.5 * s, ToneLevel::Shadow, 0, &out_.hatch},
-              {"cross", true, c, c, ToneLevel::Shadow, 1, &out_.cross}};
+    passes = {{"hatch", Follow::Direction, s, s, ToneLevel::Midtone, 0, &out_.hatch, false},
+              {"hatch_shadow", Follow::Direction, 0.5 * s, 0.5 * s, ToneLevel::Shadow, 0, &out_.hatch, false},
+              {"cross", Follow::Cross, c, c, ToneLevel::Shadow, 1, &out_.cross, false}};
   }
+  // The rim: thick lines along the contour inside the silhouette band, a thick stroke's
+  // width of paper between them where the band is wide (grazing faces).
+  const double rim = 2.0 * ctx_.mm(p.silhouetteWidth);
+  passes.push_back({"contour", Follow::Contour, rim, rim, ToneLevel::Silhouette, 2, &out_.silhouette, true});
   out_.stats["lines"] = Json::object();
   for (const Pass& pass : passes) runPass(pass);
   Json stops = Json::object();

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
 #include "hatch/core/error.h"
+#include "hatch/illustrate/strokes.h"
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/load.h"
 #include "hatch/seed/seed.h"
@@ -36,10 +38,16 @@ struct ModelCase {
   TriangleSoup soup;
 };
 
+// HATCH_ILLUSTRATE_MODELS=spot,torus: only those of the quality models (for looking at one).
 std::vector<ModelCase> qualityModels() {
-  std::vector<ModelCase> out = {{"sphere", icosphere(4)}, {"torus", torus(1.0, 0.4, 96, 48)}};
+  std::vector<ModelCase> all = {{"sphere", icosphere(4)}, {"torus", torus(1.0, 0.4, 96, 48)}};
   const std::string spot = dataPath("spot.obj");
-  if (!spot.empty()) out.push_back({"spot", loadMesh(spot)});
+  if (!spot.empty()) all.push_back({"spot", loadMesh(spot)});
+  const char* only = std::getenv("HATCH_ILLUSTRATE_MODELS");
+  if (!only) return all;
+  std::vector<ModelCase> out;
+  for (ModelCase& m : all)
+    if (("," + std::string(only) + ",").find("," + m.name + ",") != std::string::npos) out.push_back(std::move(m));
   return out;
 }
 
@@ -243,8 +251,19 @@ TEST(Illustrate, ThickPassesAndTaper) {
   IllustrationParams p = defaultParams(StrokeStyle::Lines);
   p.silhouettePasses = 3;
   const Illustration ill = illustrateScene(scene, p);
-  ASSERT_GT(ill.silhouette.strokes.size(), 30u);
+  ASSERT_GE(ill.silhouette.strokes.size(), 3u);
   ASSERT_EQ(ill.silhouette.strokes.size() % 3, 0u);
+  // The rim is a few long lines along the contour: their middle passes run along most
+  // of the sphere's outline (a circle whose diameter is the strokes' extent).
+  double rimLength = 0.0, xMin = 1e300, xMax = -1e300;
+  for (size_t i = 1; i < ill.silhouette.strokes.size(); i += 3) {
+    rimLength += polylineLength(ill.silhouette.strokes[i].points);
+    for (const Vec2& q : ill.silhouette.strokes[i].points) xMin = std::min(xMin, q.x()), xMax = std::max(xMax, q.x());
+  }
+  std::printf("[ rim ] %zu lines, %.0f of an outline of %.0f\n", ill.silhouette.strokes.size() / 3, rimLength,
+              M_PI * (xMax - xMin));
+  EXPECT_GT(rimLength, 0.7 * M_PI * (xMax - xMin));
+  EXPECT_LT(ill.silhouette.strokes.size() / 3, 12u);
   const double pen = p.penWidth * p.unitsPerMm, wide = p.silhouetteWidth * p.unitsPerMm;
   for (size_t i = 0; i + 2 < ill.silhouette.strokes.size(); i += 3) {
     const Stroke &a = ill.silhouette.strokes[i], &c = ill.silhouette.strokes[i + 2];
@@ -258,7 +277,7 @@ TEST(Illustrate, ThickPassesAndTaper) {
     ASSERT_EQ(s.widths.size(), s.points.size());
     for (double w : s.widths) ASSERT_LE(w, pen * (1 + 1e-12));
   }
-  // Line ends taper to taperMin x pen (an end cut by the silhouette band continues thick instead).
+  // Line ends taper to taperMin x pen.
   long tapered = 0;
   for (const Stroke& s : ill.hatch.strokes)
     tapered += std::abs(s.widths.front() - p.taperMin * pen) < 1e-9 || std::abs(s.widths.back() - p.taperMin * pen) < 1e-9;

@@ -22,8 +22,14 @@
 //   Lines stop where the tone leaves their pass's levels, at occlusions and off the
 //   surface (StrokeVisibility), at boundaries (snapping jumps), at field
 //   singularities (coherence < minCoherence) and when they close on themselves.
-//   Parts in the silhouette band go to the silhouette layer, thick; the rest is
-//   tapered at the line's ends. Lines shorter than minLength are dropped.
+//   Every pass also adds (its own grid, last):
+//     contour: the contour tangent n x v (perpendicular to the normal and the view, so
+//              it projects along the silhouette), d_sep = 2 x silhouetteWidth, in the
+//              silhouette band only: the rim is a few long thick lines along the
+//              outline (silhouette layer, emitStroke thick) instead of thick stubs of
+//              both fields crossing it.
+//   Hatching lines are drawn whole (thin, tapered at their ends), through the
+//   silhouette band up to the contour. Lines shorter than minLength are dropped.
 //   Seeds: first the JL candidates at +-d_sep beside the lines already traced
 //   (breadth first), then a scanline over the drawing at d_sep / 2, each seed
 //   unprojected to the visible surface (StrokeVisibility::surfaceAt). Fully

@@ -23,7 +23,7 @@ struct IllustrationParams {
   // Tone (paper: d_i = -<d_view, n_T>, thresholds theta1 > theta2)
   double theta1 = 0.8;            // d > theta1: highlight, no ink
   double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
-  double silhouetteBand = 0.12;   // 0 < d < band: silhouette (both fields, thick)
+  double silhouetteBand = 0.12;   // 0 < d < band: silhouette (paper: both fields, thick; lines: thick contour lines)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
   NormalSource normals = NormalSource::Triangle;  // b = v_tan x n: n_T or eq. (7); tone always uses n_T.
                                   // Only the paper style can show it: a curve traced on the surface
@@ -68,7 +68,8 @@ struct Illustration {
 // The whole stage: fields (cross_field.h), tone (tone.h), visibility (stroke_visibility.h)
 // and strokes in the chosen style (paper_strokes.h or hatch_lines.h), in drawing
 // coordinates (Camera::toDrawing x, y). Layers: hatch (pen 2, direction field),
-// cross (pen 3, cross field), silhouette (pen 4, thick strokes of both fields).
+// cross (pen 3, cross field), silhouette (pen 4, thick strokes: both fields in the
+// paper style, lines along the contour in the lines style).
 // Empty particle sets or soups give empty layers. Throws Error(Usage) on invalid
 // params (theta1 <= theta2, non-positive lengths, passes < 1).
 // Bit-identical output for any OpenMP thread count.
