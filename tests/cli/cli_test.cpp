@@ -159,7 +159,9 @@ TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
   CliRun two = hatch(model + " -o " + dir + "/t2.svg --threads 2" + kFast, dir);
   ASSERT_EQ(one.code, 0) << one.err;
   ASSERT_EQ(two.code, 0) << two.err;
-  EXPECT_EQ(slurp(dir + "/t1.svg"), slurp(dir + "/t2.svg"));
+  // Everything but the recorded command line must be byte-identical.
+  auto body = [](std::string svg) { return std::regex_replace(svg, std::regex("<desc>[^<]*</desc>"), ""); };
+  EXPECT_TRUE(body(slurp(dir + "/t1.svg")) == body(slurp(dir + "/t2.svg"))) << "SVG differs between 1 and 2 threads";
   EXPECT_EQ(lines(one.out), 1);
   EXPECT_EQ(one.out.front(), '{');
   for (const char* key : {"\"input\"", "\"particles\"", "\"layers\"", "\"ink\"", "\"travel\"", "\"seconds\""})
