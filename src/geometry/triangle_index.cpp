@@ -60,6 +60,13 @@ struct BuildItem {
   int triangle;
 };
 
+// (b - a) x (c - a), normalised; zero if degenerate.
+Vec3 triangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 n = (b - a).cross(c - a);
+  const double len = n.norm();
+  return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+}
+
 }  // namespace
 
 struct TriangleIndex::Impl {
@@ -67,6 +74,8 @@ struct TriangleIndex::Impl {
   std::vector<Node> nodes;
   std::vector<std::array<Vec3, 3>> leafTris;  // corners in leaf order
   std::vector<int> leafIds;                   // input triangle index in leaf order
+  std::vector<Vec3> leafPlane;  // unit normal per leaf triangle, zero where too thin to prune with
+  std::vector<Vec3> normals;    // normal(t) per input triangle, computed once
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
   void build(std::vector<BuildItem>& items);
@@ -85,6 +94,18 @@ double boxDistance2(const Node& n, const Vec3& p) {
     d2 += d * d;
   }
   return d2;
+}
+
+// Unit normal used to prune by plane distance: |n.(p - a)| is a lower bound of the
+// distance to the triangle. Its direction error is ~eps / sin(angle at a); only
+// triangles with sin(angle) > 1e-4 get one (error < 1e-12 |p - a|, far below the
+// pruning slack), thinner ones get zero, which never prunes.
+Vec3 pruningNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a;
+  const Vec3 n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  if (!(n2 > 1e-8 * ab.squaredNorm() * ac.squaredNorm())) return Vec3::Zero();
+  return n / std::sqrt(n2);
 }
 
 }  // namespace
@@ -154,6 +175,7 @@ int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int
       const int t = items[i].triangle;
       leafIds.push_back(t);
       leafTris.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
+      leafPlane.push_back(pruningNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
     }
     return index;
   }
@@ -182,6 +204,7 @@ void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
   nodes.reserve(2 * items.size() / kLeafSize + 2);
   leafIds.reserve(items.size());
   leafTris.reserve(items.size());
+  leafPlane.reserve(items.size());
   if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
 }
 
@@ -217,7 +240,13 @@ SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
     while (true) {
       const Node& node = nodes[ni];
       if (node.count > 0) {
-        for (int i = node.first; i < node.first + node.count; ++i) consider(leafTris[i], leafIds[i]);
+        // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
+        for (int i = node.first; i < node.first + node.count; ++i) {
+          if (leafIds[i] == hint) continue;  // measured first
+          const double h = leafPlane[i].dot(p - leafTris[i][0]);
+          if (h * h > bound) continue;  // the plane is farther than the best: so is the triangle
+          consider(leafTris[i], leafIds[i]);
+        }
         break;
       }
       int a = ni + 1, b = node.first;
@@ -255,6 +284,8 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
     all.grow(b);
   }
+  impl_->normals.resize(n);
+  for (size_t t = 0; t < n; ++t) impl_->normals[t] = triangleNormal(impl_->corners[3 * t], impl_->corners[3 * t + 1], impl_->corners[3 * t + 2]);
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
 }
@@ -268,10 +299,7 @@ SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl
 
 Vec3 TriangleIndex::normal(int t) const {
   if (t < 0 || static_cast<size_t>(t) >= size()) return Vec3::Zero();
-  const Vec3& a = impl_->corners[3 * t];
-  const Vec3 n = (impl_->corners[3 * t + 1] - a).cross(impl_->corners[3 * t + 2] - a);
-  const double len = n.norm();
-  return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
+  return impl_->normals[t];
 }
 
 size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }

@@ -68,6 +68,7 @@ struct SphSolver::Impl {
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
   std::vector<double> drhoDt, pairW;  // pairW: W per listed pair, from eulerRates to XSPH
   std::vector<Vec3> accel, scratch, sphNormals;
+  SourceArrays sources;  // workspace of the pair loops
   Vec3 gravity = Vec3::Zero(), center = Vec3::Zero();
   double diagonal = 0.0, spacing = 0.0, maxAlignment = -1.0;
   SphReport report;
@@ -228,13 +229,13 @@ void SphSolver::step() {
   // Forces from the state at t (pressure from eq. 4 at the end of the last step):
   // continuity (3), pressure (5) + gravity, explicit Euler updates (3, 6), then XSPH.
   auto t0 = Clock::now();
-  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel, m.pairW);
+  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel, m.pairW, m.sources);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     s.density[i] += dt * m.drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
     s.velocity[i] += dt * m.accel[i];  // eq. (6)
   }
-  xsphCorrection(s, m.neighbours, m.pairW, m.params.xsph, m.scratch);
+  xsphCorrection(s, m.neighbours, m.pairW, m.params.xsph, m.scratch, m.sources);
   // Advection x += v dt.
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];

@@ -38,19 +38,27 @@ struct FluidState {
   size_t size() const { return position.size(); }
 };
 
+// Per-particle data the pair loops read, structure of arrays (reused from step to step).
+struct SourceArrays {
+  std::vector<double> x, y, z, vx, vy, vz, mass, volume, pOverRho2, density;
+  void resize(size_t n);
+};
+
 // Eq. (4): p_i = c^2 (rho_i - rho0).
 void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
 // Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t;
-// pairW[k] receives W(|x_ij|) for the k-th listed pair (reused by XSPH, same positions).
+// pairW[k] receives W(|x_ij|) for the k-th listed pair (reused by XSPH, same positions);
+// `src` is workspace.
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW);
+                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW,
+                SourceArrays& src);
 
 // XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, from the pair
 // kernel values of eulerRates (positions unchanged since); `scratch` receives the
-// corrected velocities before they are swapped in.
+// corrected velocities before they are swapped in; `src` is workspace.
 void xsphCorrection(FluidState& s, const NeighbourList& nb, const std::vector<double>& pairW, double eps,
-                    std::vector<Vec3>& scratch);
+                    std::vector<Vec3>& scratch, SourceArrays& src);
 
 // Collision (paper section 4): each particle is put back at its closest point on
 // the triangles, gets that triangle and its normal n_T, and keeps only

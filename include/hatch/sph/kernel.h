@@ -37,27 +37,36 @@ class Kernel {
 
   // W(r) for r >= 0; zero for r >= support(). Branch-free (each piece clamped at zero),
   // so the SPH loops stay free of unpredictable branches.
-  double value(double r) const {
+  double value(double r) const { return type_ == KernelType::M5 ? valueOf<KernelType::M5>(r) : valueOf<KernelType::Liu>(r); }
+  // value(r) for a kernel type known at compile time (lets the SPH pair loops vectorise).
+  template <KernelType T>
+  double valueOf(double r) const {
     const double q = r * invH_;
-    if (type_ == KernelType::M5) {
-      const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
+    if constexpr (T == KernelType::M5) {
+      const double a = clampZero(2.5 - q), b = clampZero(1.5 - q), c = clampZero(0.5 - q);
       const double a2 = a * a, b2 = b * b, c2 = c * c;
       return norm_ * (a2 * a2 - 5.0 * (b2 * b2) + 10.0 * (c2 * c2));
+    } else {
+      // (2/3 - 9/8 R^2 + 19/24 R^3 - 5/32 R^4) factored as (2-R)^2 (16 + 16R - 15R^2) / 96: exactly 0 at R = 2.
+      const double R = 2.0 < q ? 2.0 : q, t = 2.0 - R;
+      return norm_ * (t * t * (16.0 + R * (16.0 - 15.0 * R)) * (1.0 / 96.0));
     }
-    // (2/3 - 9/8 R^2 + 19/24 R^3 - 5/32 R^4) factored as (2-R)^2 (16 + 16R - 15R^2) / 96: exactly 0 at R = 2.
-    const double R = std::min(q, 2.0), t = 2.0 - R;
-    return norm_ * (t * t * (16.0 + R * (16.0 - 15.0 * R)) * (1.0 / 96.0));
   }
 
   // dW/dr at r >= 0 (<= 0 inside the support for M5; 0 at r = 0); zero for r >= support().
   double derivative(double r) const {
+    return type_ == KernelType::M5 ? derivativeOf<KernelType::M5>(r) : derivativeOf<KernelType::Liu>(r);
+  }
+  template <KernelType T>
+  double derivativeOf(double r) const {
     const double q = r * invH_;
-    if (type_ == KernelType::M5) {
-      const double a = std::max(2.5 - q, 0.0), b = std::max(1.5 - q, 0.0), c = std::max(0.5 - q, 0.0);
+    if constexpr (T == KernelType::M5) {
+      const double a = clampZero(2.5 - q), b = clampZero(1.5 - q), c = clampZero(0.5 - q);
       return norm_ * invH_ * (-4.0 * (a * a * a) + 20.0 * (b * b * b) - 40.0 * (c * c * c));
+    } else {
+      const double R = 2.0 < q ? 2.0 : q;
+      return norm_ * invH_ * (R * (-9.0 / 4.0 + R * (19.0 / 8.0 - 5.0 / 8.0 * R)));  // 0 at R = 2
     }
-    const double R = std::min(q, 2.0);
-    return norm_ * invH_ * (R * (-9.0 / 4.0 + R * (19.0 / 8.0 - 5.0 / 8.0 * R)));  // 0 at R = 2
   }
 
   // Gradient with respect to x_i of W(|x_ij|), x_ij = x_i - x_j: dW/dr x_ij / r
@@ -69,6 +78,9 @@ class Kernel {
   }
 
  private:
+  // std::max(x, 0.0) written as a select so that loops over pairs vectorise.
+  static double clampZero(double x) { return x < 0.0 ? 0.0 : x; }
+
   KernelType type_;
   int dim_;
   double h_, invH_, support_, norm_;  // norm_ = s / h^dim (M5) or a_d (Liu)
