@@ -12,9 +12,10 @@
 //   1.5 x penWidth: converging lines stop before their ink merges into a blot)
 //   (a uniform drawing grid answers the queries). Passes, in order:
 //   continuousTone (default; Jobard & Lefer's variable density):
-//     1. direction field, d_sep from 1.5 x spacing at theta1 to spacing / 2 at theta2
-//        (1 / d_sep linear in the tone cosine) and spacing / 2 in shadows
-//     2. cross field,     d_sep = crossSpacing,  in shadows (its own grid)
+//     1. direction field, d_sep from 1.5 x spacing at theta1 to 0.55 x spacing at theta2
+//        and 0.45 x spacing at tone 0 (1 / d_sep linear in the tone cosine)
+//     2. cross field,     d_sep from crossSpacing at theta2 to 0.6 x crossSpacing at
+//        tone 0, in shadows (its own grid)
 //   the paper's steps (continuousTone = false):
 //     1. direction field, d_sep = spacing,       where the tone is midtone or darker
 //     2. direction field, d_sep = spacing / 2,   in shadows (between the lines of 1)

@@ -43,9 +43,10 @@ struct IllustrationParams {
   // Paper style
   double segmentLength = 2.0;
   // Lines style
-  double spacing = 1.2;           // d_sep in midtones; shadows use spacing / 2 (and cross)
-  bool continuousTone = true;     // d_sep follows the tone inside the midtones: 1 / d_sep linear in the
-                                  // tone cosine from 1.5 x spacing at theta1 to spacing / 2 at theta2
+  double spacing = 1.2;           // d_sep in midtones; shadows are denser (and cross-hatched)
+  bool continuousTone = true;     // d_sep follows the tone: 1 / d_sep linear in the tone cosine from
+                                  // 1.5 x spacing at theta1 to 0.55 x spacing at theta2 and 0.45 x at 0,
+                                  // cross lines from crossSpacing at theta2 to 0.6 x at 0 (hatch_lines.h)
                                   // (false: the paper's steps, spacing then spacing / 2)
   double testRatio = 0.5;         // d_test = testRatio x d_sep
   double minLength = 3.0;         // no line shorter than this (1.5 before: many short fragments between
