@@ -10,23 +10,12 @@
 #include <vector>
 
 #include "hatch/core/types.h"
+#include "hatch/geometry/morton.h"
 
 namespace hatch::detail {
 
-// Interleaves the low 21 bits of x with two zero bits between each.
-inline std::uint64_t spreadBits(std::uint64_t x) {
-  x &= 0x1fffffULL;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
-
 inline std::uint64_t mortonKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
-  return spreadBits(static_cast<std::uint64_t>(ix)) | spreadBits(static_cast<std::uint64_t>(iy)) << 1 |
-         spreadBits(static_cast<std::uint64_t>(iz)) << 2;
+  return hatch::mortonKey(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy), static_cast<std::uint64_t>(iz));
 }
 
 inline std::uint64_t splitMix64(std::uint64_t x) {

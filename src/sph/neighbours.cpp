@@ -7,22 +7,13 @@
 
 #include <nanoflann.hpp>
 
+#include "hatch/geometry/morton.h"
 #include "sph_internal.h"
 
 namespace hatch {
 
 namespace {
 
-// Spreads the low 21 bits of x so that two zero bits separate each pair.
-std::uint64_t spreadBits(std::uint64_t x) {
-  x &= 0x1fffff;
-  x = (x | x << 32) & 0x1f00000000ffffULL;
-  x = (x | x << 16) & 0x1f0000ff0000ffULL;
-  x = (x | x << 8) & 0x100f00f00f00f00fULL;
-  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
-  x = (x | x << 2) & 0x1249249249249249ULL;
-  return x;
-}
 
 // nanoflann dataset adaptor over a vector of points (held by reference).
 struct PointCloud {
@@ -71,8 +62,8 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec3 u = (points[i] - lo) / extent * 2097151.0;
-    code[i] = spreadBits(static_cast<std::uint64_t>(u.x())) | spreadBits(static_cast<std::uint64_t>(u.y())) << 1 |
-              spreadBits(static_cast<std::uint64_t>(u.z())) << 2;
+    code[i] = mortonKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
+                        static_cast<std::uint64_t>(u.z()));
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return code[a] < code[b]; });
   return order;
