@@ -7,6 +7,6 @@ model="${1:-$root/data/spot.obj}"
 name="$(basename "${model%.*}")"
 mkdir -p "$root/out"
 for ext in svg pdf; do
-  "$root/build/hatch" "$model" -o "$root/out/$name.$ext" --view 30,20
+  "${BUILD_DIR:-$root/build}/hatch" "$model" -o "$root/out/$name.$ext" --view 30,20
 done
 echo "demo: wrote $root/out/$name.svg and $root/out/$name.pdf"

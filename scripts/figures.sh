@@ -5,7 +5,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh" hatch
-hatch="$root/build/hatch"
+hatch="${BUILD_DIR:-$root/build}/hatch"
 fig="$root/docs/figures"
 shared="$root/../shared/data"
 mkdir -p "$fig"
