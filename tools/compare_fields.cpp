@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "hatch/geometry/point_cloud.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"
 #include "hatch/seed/seed.h"
@@ -43,18 +44,11 @@ double meanAngle(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return n ? sum / n : NAN;
 }
 
-struct Cloud {
-  const std::vector<Vec3>& p;
-  size_t kdtree_get_point_count() const { return p.size(); }
-  double kdtree_get_pt(size_t i, size_t d) const { return p[i][static_cast<int>(d)]; }
-  template <class B>
-  bool kdtree_get_bbox(B&) const { return false; }
-};
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3>;
+using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, hatch::PointCloud>, hatch::PointCloud, 3>;
 
 // Mean line angle between each particle's direction and its 6 nearest neighbours'.
 double smoothness(const std::vector<Vec3>& pos, const std::vector<Vec3>& dir) {
-  Cloud cloud{pos};
+  hatch::PointCloud cloud{pos};
   Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
   double sum = 0;

@@ -10,21 +10,13 @@
 
 #include <nanoflann.hpp>
 
+#include "hatch/geometry/point_cloud.h"
 #include "hatch/geometry/triangle_index.h"
 
 namespace hatch {
 namespace {
 
-// nanoflann dataset adaptor over the particle positions.
-struct Cloud {
-  std::vector<Vec3> points;
-  size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(size_t i, size_t dim) const { return points[i][static_cast<int>(dim)]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 3, size_t>;
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3, size_t>;
 
 constexpr int kMaxNeighbours = 64;
 
@@ -53,7 +45,8 @@ void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2) {
 }
 
 struct CrossField::Impl {
-  Cloud cloud;
+  std::vector<Vec3> points;        // particle positions (Impl never moves: the cloud refers to them)
+  PointCloud cloud{points};
   std::vector<Vec3> unitVelocity;  // v_tan / |v_tan|
   std::vector<Vec3> normal;        // unit n_T
   std::vector<Vec3> sphNormal;     // unit eq. (7), sign-aligned with n_T (only with NormalSource::Sph)
@@ -81,7 +74,7 @@ CrossField::CrossField(const ParticleSet& particles, const TriangleIndex& surfac
   const size_t n = particles.size();
   m.sph = normals == NormalSource::Sph && particles.sphNormal.size() == n && n > 0;
   m.smooth = smoothNormals;
-  m.cloud.points = particles.position;
+  m.points = particles.position;
   m.unitVelocity.resize(n);
   m.normal.resize(n);
   for (size_t i = 0; i < n; ++i) {

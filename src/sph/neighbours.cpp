@@ -8,20 +8,13 @@
 #include <nanoflann.hpp>
 
 #include "hatch/geometry/morton.h"
+#include "hatch/geometry/point_cloud.h"
 #include "sph_internal.h"
 
 namespace hatch {
 
 namespace {
 
-
-// nanoflann dataset adaptor over a vector of points (held by reference).
-struct PointCloud {
-  const std::vector<Vec3>& points;
-  size_t kdtree_get_point_count() const { return points.size(); }
-  double kdtree_get_pt(size_t i, size_t d) const { return points[i][static_cast<int>(d)]; }
-  template <class Box> bool kdtree_get_bbox(Box&) const { return false; }
-};
 
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
                                                    std::uint32_t>;

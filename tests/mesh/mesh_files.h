@@ -50,15 +50,20 @@ inline std::string objText(const std::vector<Vec3>& v, const Polygons& f, bool r
   return o.str();
 }
 
-inline std::string offText(const std::vector<Vec3>& v, const Polygons& f) {
-  std::ostringstream o;
-  o << "OFF\n" << v.size() << " " << f.size() << " 0\n";
+// "x y z" lines, then "n i0 i1 ..." lines: the body shared by OFF and ASCII PLY.
+inline void writeVerticesAndFaces(std::ostringstream& o, const std::vector<Vec3>& v, const Polygons& f) {
   for (const Vec3& p : v) o << num(p.x()) << " " << num(p.y()) << " " << num(p.z()) << "\n";
   for (const auto& face : f) {
     o << face.size();
     for (int i : face) o << " " << i;
     o << "\n";
   }
+}
+
+inline std::string offText(const std::vector<Vec3>& v, const Polygons& f) {
+  std::ostringstream o;
+  o << "OFF\n" << v.size() << " " << f.size() << " 0\n";
+  writeVerticesAndFaces(o, v, f);
   return o.str();
 }
 
@@ -73,12 +78,7 @@ inline std::string plyHeader(const char* format, size_t nv, size_t nf, const cha
 inline std::string plyAsciiText(const std::vector<Vec3>& v, const Polygons& f) {
   std::ostringstream o;
   o << plyHeader("ascii", v.size(), f.size(), "double");
-  for (const Vec3& p : v) o << num(p.x()) << " " << num(p.y()) << " " << num(p.z()) << "\n";
-  for (const auto& face : f) {
-    o << face.size();
-    for (int i : face) o << " " << i;
-    o << "\n";
-  }
+  writeVerticesAndFaces(o, v, f);
   return o.str();
 }
 
