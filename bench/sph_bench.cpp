@@ -7,8 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "bench_fixtures.h"
+#include "hatch/geometry/surface_tracker.h"
 #include "hatch/sph/solver.h"
 #include "sph_internal.h"
 #ifdef HATCH_BENCH_HAVE_SEED
@@ -72,11 +74,46 @@ void collision(benchmark::State& state) {
   s.velocity.assign(s.position.size(), Vec3(0.01, 0, 0));
   s.triangle = f.particles.triangle;
   s.normal = f.particles.normal;
+  SurfaceTracker tracker(f.surface, 0.25 * 1.3 * f.particles.spacing, s.size());  // the solver's reach
   for (auto _ : state) {
     for (Vec3& x : s.position) x *= 1.0 + 1e-4;  // off the surface, as after advection
-    collide(s, f.surface);
+    collide(s, tracker);
   }
   state.counters["rss_MB"] = peakRssMb();
+}
+
+// One force evaluation (eqs. 3-5 and XSPH) on the fixture at rest, with the default
+// h and skin and a small random velocity.
+void forces(benchmark::State& state) {
+  const Fixture f(state.range(0));
+  FluidState s;
+  const std::vector<int> order = mortonOrder(f.particles.position);
+  for (int k : order) {
+    s.position.push_back(f.particles.position[k]);
+    s.normal.push_back(f.particles.normal[k]);
+    s.mass.push_back(f.particles.mass[k]);
+    const double t = 0.37 * k;
+    s.velocity.push_back(0.01 * Vec3(std::sin(t), std::cos(1.3 * t), 0.0));
+  }
+  s.velocity.resize(s.position.size());
+  for (size_t i = 0; i < s.size(); ++i) s.velocity[i] -= s.velocity[i].dot(s.normal[i]) * s.normal[i];
+  s.density.assign(s.size(), 1.0);
+  s.pressure.assign(s.size(), 0.0);
+  for (size_t i = 0; i < s.size(); ++i) s.density[i] += 0.01 * std::sin(0.1 * i);
+  equationOfState(s, 1.0, 1.0);
+  const Kernel kernel(KernelType::M5, 1.3 * f.particles.spacing);
+  const NeighbourList nb = findNeighbours(s.position, kernel.support() + 0.25 * kernel.h());
+  std::vector<double> drhoDt;
+  std::vector<Vec3> accel;
+  PairWorkspace ws;
+  const std::vector<Vec3> v0 = s.velocity;
+  for (auto _ : state) {
+    s.velocity = v0;
+    eulerRates(s, nb, kernel, Vec3(0, 0, -1), 1.0, 1.0, drhoDt, accel, ws);
+    xsphCorrection(s, nb, kernel, 1.0, 1.0, 0.5, ws);
+    benchmark::DoNotOptimize(s.velocity.data());
+  }
+  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(nb.index.size()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 #ifdef HATCH_BENCH_HAVE_SEED
@@ -100,6 +137,8 @@ void registerAll() {
 #endif
   for (long n : kSizes)
     benchmark::RegisterBenchmark("neighbours", neighbourSearch)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (long n : kSizes)
+    benchmark::RegisterBenchmark("forces", forces)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (long n : kSizes)
     benchmark::RegisterBenchmark("collision", collision)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (long n : kSizes) {

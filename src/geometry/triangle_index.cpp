@@ -81,7 +81,13 @@ struct TriangleIndex::Impl {
   void build(std::vector<BuildItem>& items);
   int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth);
   int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
+  std::vector<Vec3> planes;     // pruningNormal per input triangle (for closestAmong)
+
+  template <class Visit>
+  void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
+  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count) const;
 };
 
 namespace {
@@ -208,16 +214,23 @@ void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
   if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
 }
 
-SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
+namespace {
+
+// The running answer of a closest-point query: the lexicographic minimum of
+// (squared distance, triangle index) over the triangles considered so far.
+struct Closest {
+  Vec3 p;
+  double slack;
   SurfacePoint best;
-  if (nodes.empty()) return best;
   double bestD2 = std::numeric_limits<double>::infinity();
   int bestId = std::numeric_limits<int>::max();
-  const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
-  double bound = bestD2;  // (sqrt(bestD2) + slack)^2: boxes beyond it cannot hold a better triangle
-  auto consider = [&](const std::array<Vec3, 3>& tri, int id) {
+  double bound = std::numeric_limits<double>::infinity();  // (sqrt(bestD2) + slack)^2
+
+  Closest(const Vec3& query, double sceneScale) : p(query), slack(kSlackRel * (sceneScale + query.cwiseAbs().maxCoeff())) {}
+
+  void consider(const Vec3& a, const Vec3& b, const Vec3& c, int id) {
     Vec3 bary;
-    const Vec3 q = detail::closestOnTriangle(p, tri[0], tri[1], tri[2], &bary);
+    const Vec3 q = detail::closestOnTriangle(p, a, b, c, &bary);
     const double d2 = (p - q).squaredNorm();
     if (d2 < bestD2 || (d2 == bestD2 && id < bestId)) {
       bestD2 = d2;
@@ -227,10 +240,26 @@ SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
       const double r = std::sqrt(d2) + slack;
       bound = r * r;
     }
-  };
-  if (hint >= 0 && static_cast<size_t>(hint) * 3 < corners.size())
-    consider({corners[3 * hint], corners[3 * hint + 1], corners[3 * hint + 2]}, hint);
+  }
+  // |plane.(p - a)| bounds the distance to the triangle from below (zero plane: no bound).
+  bool prunedByPlane(const Vec3& plane, const Vec3& a) const {
+    const double h = plane.dot(p - a);
+    return h * h > bound;
+  }
+  SurfacePoint answer() const {
+    if (bestId == std::numeric_limits<int>::max()) return SurfacePoint();  // non-finite query or no triangle
+    SurfacePoint out = best;
+    out.triangle = bestId;
+    out.distance = std::sqrt(bestD2);
+    return out;
+  }
+};
 
+}  // namespace
+
+template <class Visit>
+void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const {
+  if (nodes.empty()) return;
   std::array<std::pair<int, double>, kStackSize> stack;
   int top = 0;
   stack[top++] = {0, boxDistance2(nodes[0], p)};
@@ -240,13 +269,7 @@ SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
     while (true) {
       const Node& node = nodes[ni];
       if (node.count > 0) {
-        // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
-        for (int i = node.first; i < node.first + node.count; ++i) {
-          if (leafIds[i] == hint) continue;  // measured first
-          const double h = leafPlane[i].dot(p - leafTris[i][0]);
-          if (h * h > bound) continue;  // the plane is farther than the best: so is the triangle
-          consider(leafTris[i], leafIds[i]);
-        }
+        visitLeaf(node);
         break;
       }
       int a = ni + 1, b = node.first;
@@ -260,10 +283,48 @@ SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
       ni = a;
     }
   }
-  if (bestId == std::numeric_limits<int>::max()) return SurfacePoint();  // non-finite query
-  best.triangle = bestId;
-  best.distance = std::sqrt(bestD2);
-  return best;
+}
+
+SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
+  Closest c(p, sceneScale);
+  const bool hinted = hint >= 0 && static_cast<size_t>(hint) * 3 < corners.size();
+  if (hinted) c.consider(corners[3 * hint], corners[3 * hint + 1], corners[3 * hint + 2], hint);
+  traverse(p, c.bound, [&](const Node& node) {
+    // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
+    for (int i = node.first; i < node.first + node.count; ++i) {
+      if (leafIds[i] == hint) continue;  // measured first
+      if (c.prunedByPlane(leafPlane[i], leafTris[i][0])) continue;
+      c.consider(leafTris[i][0], leafTris[i][1], leafTris[i][2], leafIds[i]);
+    }
+  });
+  return c.answer();
+}
+
+void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
+  out.clear();
+  const double r2 = radius * radius;
+  const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
+  const double bound = (radius + slack) * (radius + slack);
+  traverse(p, bound, [&](const Node& node) {
+    for (int i = node.first; i < node.first + node.count; ++i) {
+      const double h = leafPlane[i].dot(p - leafTris[i][0]);
+      if (h * h > bound) continue;
+      Vec3 bary;
+      const double d2 = (p - detail::closestOnTriangle(p, leafTris[i][0], leafTris[i][1], leafTris[i][2], &bary)).squaredNorm();
+      if (d2 <= r2) out.emplace_back(std::sqrt(d2), leafIds[i]);
+    }
+  });
+  std::sort(out.begin(), out.end());
+}
+
+SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count) const {
+  Closest c(p, sceneScale);
+  for (int k = 0; k < count; ++k) {
+    const int t = ids[k];
+    if (k > 0 && c.prunedByPlane(planes[t], corners[3 * t])) continue;
+    c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
+  }
+  return c.answer();
 }
 
 TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<Impl>()) {
@@ -285,7 +346,12 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     all.grow(b);
   }
   impl_->normals.resize(n);
-  for (size_t t = 0; t < n; ++t) impl_->normals[t] = triangleNormal(impl_->corners[3 * t], impl_->corners[3 * t + 1], impl_->corners[3 * t + 2]);
+  impl_->planes.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const Vec3 *c = &impl_->corners[3 * t];
+    impl_->normals[t] = triangleNormal(c[0], c[1], c[2]);
+    impl_->planes[t] = pruningNormal(c[0], c[1], c[2]);
+  }
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
 }
@@ -296,6 +362,12 @@ TriangleIndex& TriangleIndex::operator=(TriangleIndex&&) noexcept = default;
 
 SurfacePoint TriangleIndex::closest(const Vec3& p) const { return impl_->query(p, -1); }
 SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl_->query(p, hint); }
+void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
+  impl_->near(p, radius, out);
+}
+SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count) const {
+  return impl_->closestAmong(p, ids, count);
+}
 
 Vec3 TriangleIndex::normal(int t) const {
   if (t < 0 || static_cast<size_t>(t) >= size()) return Vec3::Zero();

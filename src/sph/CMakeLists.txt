@@ -3,7 +3,7 @@ hatch_module(sph
     kernel.cpp
     neighbours.cpp
     euler_equations.cpp
-    xsph.cpp
+    pair_terms_generic.cpp
     collision.cpp
     sph_normal.cpp
     solver.cpp
@@ -13,3 +13,12 @@ hatch_module(sph
 # Lets the pair loops vectorise without changing any result: sqrt never sets errno here
 # (arguments are sums of squares) and no code reads floating-point trap flags.
 target_compile_options(hatch_sph PRIVATE -fno-math-errno -fno-trapping-math)
+# The pair loops (pair_terms.h) never contract a * b + c into an FMA, so their results do
+# not depend on the instruction set; on x86-64 they are built once more for AVX2 and
+# picked at run time when the processor has it.
+set_source_files_properties(pair_terms_generic.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
+  target_sources(hatch_sph PRIVATE pair_terms_avx2.cpp)
+  set_source_files_properties(pair_terms_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  target_compile_definitions(hatch_sph PRIVATE HATCH_HAVE_AVX2_COPY)
+endif()

@@ -3,22 +3,22 @@
 // the simplified Karabassi et al. [7] test of the paper) and its velocity keeps only
 // the tangential component v_tan = v - (v.n_T) n_T of the triangle it touches.
 
-#include "hatch/geometry/triangle_index.h"
+#include "hatch/geometry/surface_tracker.h"
 #include "sph_internal.h"
 
 namespace hatch {
 
-void collide(FluidState& s, const TriangleIndex& surface) {
+void collide(FluidState& s, SurfaceTracker& surface) {
   const long n = static_cast<long>(s.size());
   s.normal.resize(n, Vec3::Zero());
   s.triangle.resize(n, -1);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) {
-    const SurfacePoint hit = surface.closest(s.position[i], s.triangle[i]);  // last triangle as hint
+    const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
     if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
     s.position[i] = hit.position;
     s.triangle[i] = hit.triangle;
-    const Vec3 nT = surface.normal(hit.triangle);
+    const Vec3 nT = surface.index().normal(hit.triangle);
     if (nT.squaredNorm() > 0.5) s.normal[i] = nT;  // degenerate triangle: keep the previous normal
     const Vec3& ni = s.normal[i];
     s.velocity[i] -= s.velocity[i].dot(ni) * ni;

@@ -3,14 +3,14 @@
 // pressure acceleration (5) plus gravity (2). Gathered per particle: each particle
 // sums over its own neighbour list and writes only its own slot.
 //
-// Speed: the neighbours' data are structure-of-arrays; each particle's list is cut in
-// chunks whose pair terms are computed in a vectorisable loop (kernel type fixed at
-// compile time), then summed in list order, so the sums are the same bit for bit as a
-// plain pair-by-pair loop.
+// Speed: the pair terms are computed in single precision by the loops of pair_terms.h
+// (8-wide vectors with AVX2), on quantities scaled to order 1; the sums come back in
+// double and get their dimensional factors and the tangent-plane projection here.
 
 #include <algorithm>
 #include <cmath>
 
+#include "pair_terms_api.h"
 #include "sph_internal.h"
 
 namespace hatch {
@@ -25,90 +25,98 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 
 namespace {
 
-constexpr int kChunk = 64;  // pairs per vectorised chunk
+constexpr long kBlock = 256;  // particles per call of the pair loops
 
-// Eqs. (3) and (5) for particle i over its list, kernel type T.
-template <KernelType T>
-void particleRates(long i, const SourceArrays& src, const Vec3& ni, const NeighbourList& nb, const Kernel& sharedKernel,
-                   double& divergence, Vec3& pressureTerm, double* pairW) {
-  const Kernel kernel = sharedKernel;  // a local copy: its constants cannot alias the pairW stores
-  alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], dvx[kChunk], dvy[kChunk], dvz[kChunk];
-  alignas(64) double vol[kChunk], pj[kChunk], mj[kChunk];
-  const double xi = src.x[i], yi = src.y[i], zi = src.z[i], ui = src.vx[i], vi = src.vy[i], wi = src.vz[i];
-  const double pi = src.pOverRho2[i], nx = ni.x(), ny = ni.y(), nz = ni.z();
-  double div = 0.0, px = 0.0, py = 0.0, pz = 0.0;
-  for (long k0 = nb.offset[i]; k0 < nb.offset[i + 1]; k0 += kChunk) {
-    const int m = static_cast<int>(std::min<long>(kChunk, nb.offset[i + 1] - k0));
-    const int* idx = nb.index.data() + k0;
-    for (int t = 0; t < m; ++t) {  // gather
-      const int j = idx[t];
-      dx[t] = xi - src.x[j]; dy[t] = yi - src.y[j]; dz[t] = zi - src.z[j];
-      dvx[t] = ui - src.vx[j]; dvy[t] = vi - src.vy[j]; dvz[t] = wi - src.vz[j];
-      vol[t] = src.volume[j]; pj[t] = src.pOverRho2[j]; mj[t] = src.mass[j];
-    }
-    double* w = pairW + k0;
-    for (int t = 0; t < m; ++t) {  // pair terms, vectorised; overwrites the chunk arrays
-      // Branch-free: pairs in the skin beyond the support add exact zeros.
-      const double r = std::sqrt(dx[t] * dx[t] + dy[t] * dy[t] + dz[t] * dz[t]);
-      w[t] = kernel.valueOf<T>(r);
-      // Tangent-plane gradient P_i (dW/dr x_ij / r) (SPH-NOTES); dW/dr(0) = 0.
-      const double f = kernel.derivativeOf<T>(r) / (r < 1e-300 ? 1e-300 : r);  // std::max(r, 1e-300)
-      double gx = f * dx[t], gy = f * dy[t], gz = f * dz[t];
-      const double gn = gx * nx + gy * ny + gz * nz;
-      gx -= gn * nx; gy -= gn * ny; gz -= gn * nz;
-      vol[t] = (dvx[t] * gx + dvy[t] * gy + dvz[t] * gz) * vol[t];  // (v_i - v_j) . grad W m_j / rho_j
-      const double c = mj[t] * (pi + pj[t]);
-      dx[t] = c * gx; dy[t] = c * gy; dz[t] = c * gz;
-    }
-    for (int t = 0; t < m; ++t) {  // sums in list order
-      div += vol[t];
-      px += dx[t]; py += dy[t]; pz += dz[t];
-    }
-  }
-  divergence = div;
-  pressureTerm = Vec3(px, py, pz);
-}
-
-template <KernelType T>
-void allRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-              const SourceArrays& src, std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW) {
+// Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these).
+void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size());
+  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz, &ws.rho}) a->resize(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    double divergence;  // sum_j (v_i - v_j) . grad_i W_ij m_j / rho_j
-    Vec3 pressureTerm;
-    particleRates<T>(i, src, s.normal[i], nb, kernel, divergence, pressureTerm, pairW.data());
-    drhoDt[i] = s.density[i] * divergence;  // eq. (3)
-    accel[i] = gravity - pressureTerm;      // eq. (2) with eq. (5) for (1/rho) grad p
+    ws.vx[i] = static_cast<float>(s.velocity[i].x() / c);
+    ws.vy[i] = static_cast<float>(s.velocity[i].y() / c);
+    ws.vz[i] = static_cast<float>(s.velocity[i].z() / c);
+    ws.rho[i] = static_cast<float>(s.density[i] / rho0);
   }
+}
+
+// Everything the pair loops read, scaled as pair_terms_api.h says.
+void scaleSources(const FluidState& s, double h, double c, double rho0, PairWorkspace& ws) {
+  const long n = static_cast<long>(s.size());
+  for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->resize(n);
+  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->resize(n);
+  scaleVelocities(s, c, rho0, ws);
+  const double invH2 = 1.0 / (h * h), c2 = c * c;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    ws.x[i] = s.position[i].x(); ws.y[i] = s.position[i].y(); ws.z[i] = s.position[i].z();
+    const double rho = s.density[i];
+    ws.vol[i] = static_cast<float>(s.mass[i] / rho * invH2);
+    ws.mass[i] = static_cast<float>(s.mass[i] / rho0 * invH2);
+    ws.pr[i] = static_cast<float>(rho0 * s.pressure[i] / (c2 * rho * rho));
+    ws.nx[i] = static_cast<float>(s.normal[i].x());
+    ws.ny[i] = static_cast<float>(s.normal[i].y());
+    ws.nz[i] = static_cast<float>(s.normal[i].z());
+  }
+}
+
+pairs::PairSources view(const PairWorkspace& ws, const NeighbourList& nb, double h) {
+  return {ws.x.data(),  ws.y.data(),    ws.z.data(),  1.0 / h,       ws.vx.data(), ws.vy.data(),
+          ws.vz.data(), ws.vol.data(),  ws.mass.data(), ws.pr.data(), ws.rho.data(), ws.nx.data(),
+          ws.ny.data(), ws.nz.data(),   nb.offset.data(), nb.index.data()};
 }
 
 }  // namespace
 
-void SourceArrays::resize(size_t n) {
-  for (std::vector<double>* a : {&x, &y, &z, &vx, &vy, &vz, &mass, &volume, &pOverRho2, &density}) a->resize(n);
-}
-
-void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW,
-                SourceArrays& src) {
+void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity, double c,
+                double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
+                const pairs::PairLoops* copy) {
   const long n = static_cast<long>(s.size());
+  const double h = kernel.h(), norm = kernel.normalisation();
   drhoDt.resize(n);
   accel.resize(n);
-  pairW.resize(nb.index.size());
-  src.resize(n);
+  ws.pairW.resize(nb.index.size());
+  ws.sums.resize(4 * n);
+  if (n == 0) return;
+  scaleSources(s, h, c, rho0, ws);
+  const pairs::PairSources src = view(ws, nb, h);
+  const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
+  const int type = kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu;
+  const long blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < blocks; ++b)
+    loops.rates(src, type, b * kBlock, std::min(n, (b + 1) * kBlock), ws.pairW.data(), ws.sums.data());
+  const double divScale = c * norm * h, pressureScale = h * c * c * norm;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    src.x[i] = s.position[i].x(); src.y[i] = s.position[i].y(); src.z[i] = s.position[i].z();
-    src.vx[i] = s.velocity[i].x(); src.vy[i] = s.velocity[i].y(); src.vz[i] = s.velocity[i].z();
-    src.mass[i] = s.mass[i];
-    src.volume[i] = s.mass[i] / s.density[i];
-    src.pOverRho2[i] = s.pressure[i] / (s.density[i] * s.density[i]);
+    const double* sum = ws.sums.data() + 4 * i;
+    const Vec3& ni = s.normal[i];
+    // sum_j (v_i - v_j) . P_i grad_i W_ij m_j / rho_j
+    drhoDt[i] = s.density[i] * divScale * sum[0];  // eq. (3)
+    Vec3 p = pressureScale * Vec3(sum[1], sum[2], sum[3]);  // eq. (5): sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W
+    p -= p.dot(ni) * ni;  // in the tangent plane of particle i
+    accel[i] = gravity - p;  // eq. (2)
   }
-  if (kernel.type() == KernelType::M5)
-    allRates<KernelType::M5>(s, nb, kernel, gravity, src, drhoDt, accel, pairW);
-  else
-    allRates<KernelType::Liu>(s, nb, kernel, gravity, src, drhoDt, accel, pairW);
+}
+
+void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
+                    PairWorkspace& ws, const pairs::PairLoops* copy) {
+  const long n = static_cast<long>(s.size());
+  if (eps == 0.0 || n == 0) return;
+  const double h = kernel.h();
+  scaleVelocities(s, c, rho0, ws);
+  const pairs::PairSources src = view(ws, nb, h);
+  const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
+  const long blocks = (n + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < blocks; ++b) loops.xsph(src, b * kBlock, std::min(n, (b + 1) * kBlock), ws.pairW.data(), ws.sums.data());
+  // v_i += eps sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) W_ij (Monaghan 1989; the paper's form is eps = 0.5).
+  const double scale = eps * 2.0 * h * h * kernel.normalisation() * c;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    const double* sum = ws.sums.data() + 3 * i;
+    s.velocity[i] += scale * Vec3(sum[0], sum[1], sum[2]);
+  }
 }
 
 }  // namespace hatch

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "hatch/core/error.h"
+#include "hatch/geometry/surface_tracker.h"
 #include "hatch/geometry/triangle_index.h"
 #include "sph_internal.h"
 
@@ -26,6 +27,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr double kCollisionReach = 0.25;  // x h: motion allowed before a particle's triangle list is rebuilt
 
 [[noreturn]] void usage(const std::string& what) { throw Error(Error::Kind::Usage, "", "SPH: " + what); }
 
@@ -61,14 +64,15 @@ struct SphSolver::Impl {
 
   const TriangleIndex& surface;
   SphParams params;
+  std::unique_ptr<SurfaceTracker> tracker;  // collision queries, one slot per particle
   Kernel kernel;
   FluidState s;
   std::vector<int> order;  // internal index -> caller's index
   NeighbourList neighbours;
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
-  std::vector<double> drhoDt, pairW;  // pairW: W per listed pair, from eulerRates to XSPH
-  std::vector<Vec3> accel, scratch, sphNormals;
-  SourceArrays sources;  // workspace of the pair loops
+  std::vector<double> drhoDt;
+  std::vector<Vec3> accel, sphNormals;
+  PairWorkspace pairs;  // workspace of the pair loops
   Vec3 gravity = Vec3::Zero(), center = Vec3::Zero();
   double diagonal = 0.0, spacing = 0.0, maxAlignment = -1.0;
   SphReport report;
@@ -105,7 +109,9 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   chooseTimeStep();
   // Start at rest density on the surface (collision sets T, n_T and v_tan).
   s.density.assign(n, params.rho0);
-  collide(s, surface);
+  // Candidate lists valid within h / 4: about ten steps at the run's final speed (h / 40 a step).
+  tracker = std::make_unique<SurfaceTracker>(surface, kCollisionReach * kernel.h(), n);
+  collide(s, *tracker);
   equationOfState(s, report.soundSpeed, params.rho0);
 }
 
@@ -229,13 +235,14 @@ void SphSolver::step() {
   // Forces from the state at t (pressure from eq. 4 at the end of the last step):
   // continuity (3), pressure (5) + gravity, explicit Euler updates (3, 6), then XSPH.
   auto t0 = Clock::now();
-  eulerRates(s, m.neighbours, m.kernel, m.gravity, m.drhoDt, m.accel, m.pairW, m.sources);
+  const double c = m.report.soundSpeed, rho0 = m.params.rho0;
+  eulerRates(s, m.neighbours, m.kernel, m.gravity, c, rho0, m.drhoDt, m.accel, m.pairs);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     s.density[i] += dt * m.drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
     s.velocity[i] += dt * m.accel[i];  // eq. (6)
   }
-  xsphCorrection(s, m.neighbours, m.pairW, m.params.xsph, m.scratch, m.sources);
+  xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
   // Advection x += v dt.
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];
@@ -243,7 +250,7 @@ void SphSolver::step() {
   m.checkMotion();
   // Collision with the triangles: back on the surface, v_tan only.
   t0 = Clock::now();
-  collide(s, m.surface);
+  collide(s, *m.tracker);
   m.report.seconds_collision += secondsSince(t0);
   m.checkDensity();
   equationOfState(s, m.report.soundSpeed, m.params.rho0);  // eq. (4) for the new densities

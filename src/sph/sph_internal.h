@@ -11,7 +11,8 @@
 
 namespace hatch {
 
-class TriangleIndex;
+class SurfaceTracker;
+namespace pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
@@ -38,32 +39,36 @@ struct FluidState {
   size_t size() const { return position.size(); }
 };
 
-// Per-particle data the pair loops read, structure of arrays (reused from step to step).
-struct SourceArrays {
-  std::vector<double> x, y, z, vx, vy, vz, mass, volume, pOverRho2, density;
-  void resize(size_t n);
-};
-
 // Eq. (4): p_i = c^2 (rho_i - rho0).
 void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
-// Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t;
-// pairW[k] receives W(|x_ij|) for the k-th listed pair (reused by XSPH, same positions);
-// `src` is workspace.
-void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity,
-                std::vector<double>& drhoDt, std::vector<Vec3>& accel, std::vector<double>& pairW,
-                SourceArrays& src);
+// Workspace of the pair loops (pair_terms.h): the particles scaled to single precision,
+// the kernel's poly(q) per listed pair, and the per-particle sums.
+struct PairWorkspace {
+  std::vector<double> x, y, z;
+  std::vector<float> vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
+  std::vector<float> pairW;  // poly(q) per listed pair, from eulerRates to XSPH
+  std::vector<double> sums;
+};
+
+// Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t
+// (c: the sound speed, velocities are scaled by it); leaves the pair kernel values in `ws`
+// for XSPH (same positions).
+// `loops`: a copy of the pair loops (tests); nullptr for the one fit for this processor.
+void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity, double c,
+                double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
+                const pairs::PairLoops* loops = nullptr);
 
 // XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, from the pair
-// kernel values of eulerRates (positions unchanged since); `scratch` receives the
-// corrected velocities before they are swapped in; `src` is workspace.
-void xsphCorrection(FluidState& s, const NeighbourList& nb, const std::vector<double>& pairW, double eps,
-                    std::vector<Vec3>& scratch, SourceArrays& src);
+// kernel values eulerRates left in `ws` (positions unchanged since).
+void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
+                    PairWorkspace& ws, const pairs::PairLoops* loops = nullptr);
 
 // Collision (paper section 4): each particle is put back at its closest point on
 // the triangles, gets that triangle and its normal n_T, and keeps only
 // v - (v.n_T) n_T. A degenerate triangle (zero normal) keeps the previous normal.
-void collide(FluidState& s, const TriangleIndex& surface);
+// `surface` has one slot per particle.
+void collide(FluidState& s, SurfaceTracker& surface);
 
 // Eq. (7): n_i = sum_j grad_i W(x_ij) m_j / rho_j (full 3D gradient, 1/length).
 void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, std::vector<Vec3>& out);

@@ -4,10 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <random>
 
+#include "../../src/sph/pair_terms_api.h"  // module internals: the pair loops
+#include "../../src/sph/sph_internal.h"
 #include "hatch/core/error.h"
+#include "hatch/geometry/triangle_index.h"
 #include "hatch/sph/kernel.h"
+#include "sph_fixtures.h"
+#include "support/mesh_suite.h"
 
 using namespace hatch;
 
@@ -107,5 +114,118 @@ TEST(Kernel, RejectsInvalidArguments) {
     FAIL() << "no throw";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), Error::Kind::Usage);
+  }
+}
+
+// The single-precision pair loops (src/sph/pair_terms.h) against a plain double-precision
+// evaluation of eqs. (3), (5) and XSPH with Kernel, on a sphere with a random tangential
+// flow and densities 1% off rest; and the AVX2 copy against the generic one, bit for bit.
+namespace {
+
+struct PairCase {
+  FluidState s;
+  NeighbourList nb;
+  Kernel kernel{KernelType::M5, 1.0};
+};
+
+PairCase pairCase(KernelType type, double scale) {
+  const TriangleSoup sphere = test::icosphere(4, scale, Vec3(3 * scale, -2 * scale, scale));
+  const TriangleIndex surface(sphere);
+  const ParticleSet p = test::vertexParticles(sphere, surface);
+  PairCase c;
+  c.kernel = Kernel(type, 1.3 * p.spacing);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const std::vector<int> order = mortonOrder(p.position);
+  for (int k : order) {
+    c.s.position.push_back(p.position[k]);
+    c.s.normal.push_back(p.normal[k]);
+    c.s.mass.push_back(p.mass[k]);
+    const Vec3 v = scale * Vec3(u(rng), u(rng), u(rng));
+    c.s.velocity.push_back(v - v.dot(p.normal[k]) * p.normal[k]);
+    c.s.density.push_back(1.0 + 0.01 * u(rng));
+  }
+  equationOfState(c.s, 10.0 * scale, 1.0);
+  c.nb = findNeighbours(c.s.position, c.kernel.support() + 0.25 * c.kernel.h());
+  return c;
+}
+
+// Eqs. (3), (5) + gravity, then XSPH, in double, pair by pair.
+void referenceStep(const PairCase& c, std::vector<double>& drho, std::vector<Vec3>& accel, std::vector<Vec3>& xsph) {
+  const FluidState& s = c.s;
+  const size_t n = s.size();
+  drho.assign(n, 0.0); accel.assign(n, Vec3::Zero()); xsph.assign(n, Vec3::Zero());
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3& ni = s.normal[i];
+    for (long k = c.nb.offset[i]; k < c.nb.offset[i + 1]; ++k) {
+      const int j = c.nb.index[k];
+      Vec3 g = c.kernel.gradient(s.position[i] - s.position[j]);
+      g -= g.dot(ni) * ni;
+      drho[i] += s.density[i] * s.mass[j] / s.density[j] * (s.velocity[i] - s.velocity[j]).dot(g);
+      accel[i] -= s.mass[j] * (s.pressure[i] / (s.density[i] * s.density[i]) + s.pressure[j] / (s.density[j] * s.density[j])) * g;
+      xsph[i] += 2.0 * s.mass[j] / (s.density[i] + s.density[j]) * c.kernel.value((s.position[i] - s.position[j]).norm()) *
+                 (s.velocity[j] - s.velocity[i]);
+    }
+  }
+}
+
+double rms(const std::vector<double>& a) {
+  double s = 0;
+  for (double x : a) s += x * x;
+  return std::sqrt(s / a.size());
+}
+double rms(const std::vector<Vec3>& a) {
+  double s = 0;
+  for (const Vec3& x : a) s += x.squaredNorm();
+  return std::sqrt(s / a.size());
+}
+
+}  // namespace
+
+TEST(PairLoops, AgreeWithDoublePrecisionAtAnyScale) {
+  for (KernelType type : {KernelType::M5, KernelType::Liu})
+    for (double scale : {1e-6, 1.0, 1e6}) {  // the single-precision terms are scale-free
+      PairCase c = pairCase(type, scale);
+      std::vector<double> drho, refDrho;
+      std::vector<Vec3> accel, refAccel, refXsph;
+      referenceStep(c, refDrho, refAccel, refXsph);
+      PairWorkspace ws;
+      const double sound = 10.0 * scale;
+      eulerRates(c.s, c.nb, c.kernel, Vec3::Zero(), sound, 1.0, drho, accel, ws);
+      const std::vector<Vec3> v0 = c.s.velocity;
+      xsphCorrection(c.s, c.nb, c.kernel, sound, 1.0, 1.0, ws);
+      double eDrho = 0, eAccel = 0, eXsph = 0;
+      for (size_t i = 0; i < c.s.size(); ++i) {
+        eDrho = std::max(eDrho, std::abs(drho[i] - refDrho[i]));
+        eAccel = std::max(eAccel, (accel[i] - refAccel[i]).norm());
+        eXsph = std::max(eXsph, (c.s.velocity[i] - v0[i] - refXsph[i]).norm());
+      }
+      std::printf("[ info ] %s scale %g: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
+                  type == KernelType::M5 ? "M5" : "Liu", scale, eDrho / rms(refDrho), eAccel / rms(refAccel),
+                  eXsph / rms(refXsph));
+      // Largest error relative to the field's RMS: float rounding of ~40 terms.
+      EXPECT_LT(eDrho / rms(refDrho), 1e-5) << "scale " << scale;
+      EXPECT_LT(eAccel / rms(refAccel), 1e-5) << "scale " << scale;
+      EXPECT_LT(eXsph / rms(refXsph), 1e-5) << "scale " << scale;
+    }
+}
+
+TEST(PairLoops, Avx2CopyGivesTheGenericBits) {
+  const pairs::PairLoops* avx2 = pairs::avx2PairLoops();
+  if (!avx2) GTEST_SKIP() << "no AVX2 copy or no AVX2 on this processor";
+  for (KernelType type : {KernelType::M5, KernelType::Liu}) {
+    PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);
+    std::vector<double> drhoA, drhoB;
+    std::vector<Vec3> accelA, accelB;
+    PairWorkspace wa, wb;
+    eulerRates(a.s, a.nb, a.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoA, accelA, wa, &pairs::genericPairLoops());
+    eulerRates(b.s, b.nb, b.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoB, accelB, wb, avx2);
+    xsphCorrection(a.s, a.nb, a.kernel, 10.0, 1.0, 0.5, wa, &pairs::genericPairLoops());
+    xsphCorrection(b.s, b.nb, b.kernel, 10.0, 1.0, 0.5, wb, avx2);
+    ASSERT_EQ(drhoA, drhoB);
+    for (size_t i = 0; i < a.s.size(); ++i) {
+      ASSERT_EQ(accelA[i], accelB[i]) << i;
+      ASSERT_EQ(a.s.velocity[i], b.s.velocity[i]) << i;
+    }
   }
 }

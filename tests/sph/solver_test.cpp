@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
@@ -100,6 +101,9 @@ TEST(SphSolver, FlatPatchConservesMomentumAndXsphSmooths) {
   // On a plane the tangent-plane gradients are antisymmetric, so the symmetric pressure
   // term (5) and XSPH exchange momentum pairwise: sum m v is conserved; XSPH averages
   // neighbouring velocities, so the velocity spread shrinks faster with it than without.
+  // The pair terms are single precision (pair_terms.h): sum m v is conserved to float
+  // rounding of the per-particle sums, ~1e-9 of sum m |v| here (a pair term that is not
+  // antisymmetric would leave ~1e-3).
   const TriangleSoup patch = test::flatPatch(30);
   const TriangleIndex surface(patch);
   ParticleSet in = test::vertexParticles(patch, surface);
@@ -121,6 +125,8 @@ TEST(SphSolver, FlatPatchConservesMomentumAndXsphSmooths) {
   };
   Vec3 m0;
   const double spread0 = momentumAndSpread(in, m0);
+  double scale = 0;  // sum m |v|
+  for (size_t i = 0; i < in.size(); ++i) scale += in.mass[i] * in.velocity[i].norm();
   double spread[2];
   for (int withXsph = 0; withXsph < 2; ++withXsph) {
     SphParams params = viewParams(10);
@@ -131,7 +137,8 @@ TEST(SphSolver, FlatPatchConservesMomentumAndXsphSmooths) {
     solver.run();
     Vec3 m1;
     spread[withXsph] = momentumAndSpread(solver.particles(), m1);
-    EXPECT_LT((m1 - m0).norm(), 1e-12) << "xsph " << withXsph;
+    EXPECT_LT((m1 - m0).norm(), 1e-7 * scale) << "xsph " << withXsph;
+    std::printf("[ info ] xsph %d: momentum change %.3g of sum m|v|\n", withXsph, (m1 - m0).norm() / scale);
   }
   EXPECT_LT(spread[1], 0.5 * spread0);
   EXPECT_LT(spread[1], 0.7 * spread[0]);
@@ -243,11 +250,18 @@ TEST(SphSolver, NeighbourSkinGivesTheSameResultWithFewerRebuilds) {
   b.run();
   EXPECT_EQ(a.report().neighbourRebuilds, 40);
   EXPECT_LT(b.report().neighbourRebuilds, 10);
-  // Pairs beyond the support are skipped and lists are index-sorted: identical sums.
+  // Pairs beyond the support add exact zeros, but they move the other pairs to other lanes
+  // of the single-precision sums (pair_terms.h), and 40 steps of pressure waves amplify
+  // that rounding: the runs agree to ~1e-3 (a list missing pairs would differ by ~1e-1).
+  double v2 = 0, dv2 = 0, drho = 0;
   for (size_t i = 0; i < in.size(); ++i) {
-    ASSERT_EQ(a.particles().velocity[i], b.particles().velocity[i]) << i;
-    ASSERT_EQ(a.particles().density[i], b.particles().density[i]) << i;
+    v2 += a.particles().velocity[i].squaredNorm();
+    dv2 += (a.particles().velocity[i] - b.particles().velocity[i]).squaredNorm();
+    drho = std::max(drho, std::abs(a.particles().density[i] - b.particles().density[i]));
   }
+  EXPECT_LT(std::sqrt(dv2 / v2), 1e-3);
+  EXPECT_LT(drho, 1e-3);
+  std::printf("[ info ] skin vs every-step lists: rms |dv| / rms |v| %.3g, max |drho| %.3g\n", std::sqrt(dv2 / v2), drho);
 }
 
 TEST(SphSolver, SphNormalPointsToTheConcaveSide) {

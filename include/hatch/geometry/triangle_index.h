@@ -4,6 +4,7 @@
 // All positions and distances are in model coordinates / model units.
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "hatch/core/types.h"
@@ -41,6 +42,13 @@ class TriangleIndex {
   // The same answer as closest(p), bit for bit, usually faster when `hint` (any
   // triangle index, e.g. last step's) is near the answer. hint < 0 or out of range is ignored.
   SurfacePoint closest(const Vec3& p, int hint) const;
+  // Every triangle at distance <= radius from p (measured as closest() measures it):
+  // (distance, triangle) pairs in increasing order, replacing `out`'s contents.
+  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
+  // closest(p) over the listed triangles only (ids[0] measured first, the others pruned
+  // by plane distance): bit for bit closest(p) whenever the list holds its triangle.
+  // An empty list returns triangle -1.
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate).
   Vec3 normal(int t) const;
   size_t size() const;  // number of triangles (degenerate ones included)

@@ -34,6 +34,9 @@ class Kernel {
   double h() const { return h_; }
   // Radius beyond which W and dW/dr are exactly zero (2.5 h for M5, 2 h for Liu).
   double support() const { return support_; }
+  // The constant in front of the polynomial: W = normalisation() poly(r / h)
+  // (s / h^dim for M5, a_d for Liu).
+  double normalisation() const { return norm_; }
 
   // W(r) for r >= 0; zero for r >= support(). Branch-free (each piece clamped at zero),
   // so the SPH loops stay free of unpredictable branches.

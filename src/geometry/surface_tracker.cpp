@@ -1,0 +1,82 @@
+// SurfaceTracker: per-point candidate triangle lists for repeated closest-point queries.
+//
+// Exactness: a list built at anchor a, where the surface is at distance d0, holds every
+// triangle within r >= d0 of a (r = d0 + 2 reach, or less when capped). For a query p
+// with |p - a| <= delta = (r - d0) / 2, the closest triangle T* of p satisfies
+// dist(a, T*) <= dist(p, T*) + delta <= dist(p, T_a) + delta <= d0 + 2 delta = r,
+// where T_a is a's closest triangle, so T* is in the list; the lexicographic minimum of
+// (squared distance, index) over the list is then the BVH's answer. A rounding slack,
+// relative to the coordinates' magnitude, is taken off delta.
+
+#include "hatch/geometry/surface_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "hatch/core/error.h"
+
+namespace hatch {
+
+namespace {
+
+constexpr double kSlackRel = 1e-9;    // rounding slack relative to |coordinates| + r
+constexpr double kMinUsefulReach = 0.25;  // a capped list reaching less than this x reach is not kept
+constexpr std::uint8_t kBackoff = 8;  // BVH queries before a point with no useful list tries again
+
+}  // namespace
+
+SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_t points)
+    : surface_(surface),
+      reach_(reach),
+      anchor_(points, Vec3::Zero()),
+      valid2_(points, -1.0),
+      triangles_(points * kCapacity, -1),
+      count_(points, 0),
+      backoff_(points, 0),
+      builds_(points, 0) {
+  if (!(reach > 0.0) || !std::isfinite(reach)) throw Error(Error::Kind::Usage, "", "SurfaceTracker: reach must be positive");
+}
+
+SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
+  const int* list = triangles_.data() + i * kCapacity;
+  if (count_[i] > 0 && (p - anchor_[i]).squaredNorm() <= valid2_[i]) return surface_.closestAmong(p, list, count_[i]);
+  const SurfacePoint hit = surface_.closest(p, count_[i] > 0 ? list[0] : hint);
+  if (backoff_[i] > 0) {
+    --backoff_[i];
+  } else if (hit.triangle >= 0) {
+    rebuild(i, p, hit);
+  }
+  return hit;
+}
+
+void SurfaceTracker::rebuild(size_t i, const Vec3& p, const SurfacePoint& hit) {
+  thread_local std::vector<std::pair<double, int>> found;
+  const double d0 = hit.distance;
+  double r = d0 + 2.0 * reach_;
+  surface_.near(p, r, found);
+  size_t k = found.size();
+  if (k > static_cast<size_t>(kCapacity)) {
+    // Keep the nearest ones, cut between two different distances: the list is then
+    // exactly the triangles within r = the last kept distance.
+    k = kCapacity;
+    while (k > 0 && !(found[k - 1].first < found[k].first)) --k;
+    r = k > 0 ? found[k - 1].first : d0;
+  }
+  const double delta = 0.5 * (r - d0) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
+  builds_[i] += 1;
+  if (k == 0 || !(delta >= kMinUsefulReach * reach_)) {
+    count_[i] = 0;  // too many triangles close by: the BVH is cheaper here for a while
+    backoff_[i] = kBackoff;
+    return;
+  }
+  int* list = triangles_.data() + i * kCapacity;
+  for (size_t m = 0; m < k; ++m) list[m] = found[m].second;
+  count_[i] = static_cast<std::uint8_t>(k);
+  anchor_[i] = p;
+  valid2_[i] = delta * delta;
+}
+
+long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }
+
+}  // namespace hatch

@@ -1,0 +1,121 @@
+// SurfaceTracker and TriangleIndex::near / closestAmong: every answer equals
+// TriangleIndex::closest bit for bit, over the mesh suite, for points walking on and
+// near the surface the way SPH particles do; the lists are actually used.
+
+#include "hatch/geometry/surface_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "hatch/core/error.h"
+#include "support/mesh_suite.h"
+
+namespace hatch {
+namespace {
+
+double diagonalOf(const TriangleSoup& s) {
+  Vec3 lo = s.positions[0], hi = s.positions[0];
+  for (const Vec3& p : s.positions) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  return (hi - lo).norm();
+}
+
+bool same(const SurfacePoint& a, const SurfacePoint& b) {
+  return a.triangle == b.triangle && a.position == b.position && a.barycentric == b.barycentric &&
+         a.distance == b.distance;
+}
+
+TEST(TriangleIndexNear, ReturnsExactlyTheTrianglesWithinTheRadius) {
+  for (const auto& m : test::meshSuite()) {
+    const TriangleIndex index(m.soup);
+    const double diag = diagonalOf(m.soup);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.5, 0.5);
+    std::vector<std::pair<double, int>> found;
+    for (int q = 0; q < 40; ++q) {
+      const Vec3 p = m.soup.positions[rng() % m.soup.positions.size()] + 0.02 * diag * Vec3(u(rng), u(rng), u(rng));
+      const double radius = 0.05 * diag;
+      index.near(p, radius, found);
+      ASSERT_TRUE(std::is_sorted(found.begin(), found.end())) << m.name;
+      std::vector<int> want;
+      for (size_t t = 0; t < m.soup.triangles.size(); ++t) {
+        const Tri& f = m.soup.triangles[t];
+        const Vec3 c = closestPointOnTriangle(p, m.soup.positions[f[0]], m.soup.positions[f[1]], m.soup.positions[f[2]]);
+        if ((p - c).squaredNorm() <= radius * radius) want.push_back(static_cast<int>(t));
+      }
+      std::vector<int> got;
+      for (const auto& [d, t] : found) got.push_back(t);
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got, want) << m.name << " query " << q;
+      if (!found.empty()) { EXPECT_EQ(found.front().second, index.closest(p).triangle) << m.name; }
+    }
+  }
+}
+
+TEST(TriangleIndexNear, ClosestAmongAListHoldingTheAnswerIsTheAnswer) {
+  const TriangleSoup s = test::toSoup(test::torus());
+  const TriangleIndex index(s);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::pair<double, int>> found;
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p = 1.5 * Vec3(u(rng), u(rng), 0.3 * u(rng));
+    const SurfacePoint want = index.closest(p);
+    index.near(p, want.distance + 0.2, found);
+    std::vector<int> ids;
+    for (const auto& [d, t] : found) ids.push_back(t);
+    std::shuffle(ids.begin(), ids.end(), rng);  // order must not matter
+    ASSERT_TRUE(same(index.closestAmong(p, ids.data(), static_cast<int>(ids.size())), want)) << "query " << q;
+  }
+  EXPECT_EQ(index.closestAmong(Vec3::Zero(), nullptr, 0).triangle, -1);
+}
+
+// Points random-walking near the surface (steps of 1e-3 to 3e-2 of the diagonal, then put
+// back on the surface half of the time, as the solver does): every answer is the BVH's.
+TEST(SurfaceTracker, AgreesWithTheIndexOnWalkingPointsOverTheMeshSuite) {
+  for (const auto& m : test::meshSuite()) {
+    const TriangleIndex index(m.soup);
+    const double diag = diagonalOf(m.soup);
+    for (double stepRel : {1e-3, 3e-2}) {
+      const size_t n = 300;
+      SurfaceTracker tracker(index, 0.02 * diag, n);
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      std::vector<Vec3> pts(n);
+      for (Vec3& p : pts) p = m.soup.positions[rng() % m.soup.positions.size()];
+      long queries = 0, mismatches = 0;
+      for (int step = 0; step < 30; ++step) {
+        for (size_t i = 0; i < n; ++i) {
+          pts[i] += stepRel * diag * Vec3(u(rng), u(rng), u(rng));
+          const SurfacePoint want = index.closest(pts[i]);
+          const SurfacePoint got = tracker.closest(i, pts[i], step % 3 == 0 ? -1 : want.triangle);
+          ++queries;
+          if (!same(got, want) && ++mismatches <= 3)
+            ADD_FAILURE() << m.name << " step " << step << " point " << i << ": tracker " << got.triangle << " d "
+                          << got.distance << ", index " << want.triangle << " d " << want.distance;
+          if (step % 2 == 0) pts[i] = want.position;
+        }
+      }
+      EXPECT_EQ(mismatches, 0) << m.name << " step " << stepRel;
+      if (stepRel < 1e-2) { EXPECT_LT(tracker.rebuilds(), queries / 3) << m.name << ": the lists are not reused"; }
+    }
+  }
+}
+
+TEST(SurfaceTracker, RejectsANonPositiveReach) {
+  const TriangleSoup s = test::icosphere(1);
+  const TriangleIndex index(s);
+  EXPECT_THROW(SurfaceTracker(index, 0.0, 4), Error);
+  EXPECT_THROW(SurfaceTracker(index, -1.0, 4), Error);
+}
+
+TEST(SurfaceTracker, EmptySurfaceAnswersNoTriangle) {
+  const TriangleIndex index(TriangleSoup{});
+  SurfaceTracker tracker(index, 0.1, 2);
+  EXPECT_EQ(tracker.closest(0, Vec3(1, 2, 3)).triangle, -1);
+  EXPECT_EQ(tracker.closest(1, Vec3(1, 2, 3)).triangle, -1);
+}
+
+}  // namespace
+}  // namespace hatch
