@@ -27,15 +27,15 @@ constexpr double kRadiusGuess = 0.635;  // first radius x sqrt(A / aim): bunny, 
 constexpr int kMaxPasses = 5;
 
 // One dart-throwing pass: candidates in `order`, kept when no kept point is closer than r.
-// The grid's cell must be >= 2r.
-std::vector<int> throwDarts(const std::vector<Vec3>& pts, const std::vector<int>& order, const PointGrid& grid,
+// The grid (over pts, with buildNeighbours) must have cells >= 2r.
+std::vector<int> throwDarts(const BigVector<Vec3>& pts, const BigVector<int>& order, const PointGrid& grid,
                             double r) {
-  std::vector<char> kept(pts.size(), 0);
+  BigVector<char> kept(pts.size(), 0);
   std::vector<int> out;
   const double r2 = r * r;
   for (int i : order) {
     bool free = true;
-    grid.forEachInOctant(pts[i], [&](int j) {
+    grid.forEachInOctantOf(i, [&](int j) {
       if (free && kept[j] && (pts[j] - pts[i]).squaredNorm() < r2) free = false;
     });
     if (free) {
@@ -56,26 +56,70 @@ bool better(const std::vector<int>& a, const std::vector<int>& b, int target) {
 
 }  // namespace
 
+namespace {
+
+// upper_bound(prefix, u) - 1 (the triangle whose prefix range holds u) for a
+// non-decreasing `prefix` with prefix[0] = 0, through a table of bucket edges over
+// [0, total): the same answer as one binary search over the whole array, with only
+// the few entries between two bucket edges to search (the full search missed the
+// cache at every step on millions of triangles).
+class AreaLookup {
+ public:
+  explicit AreaLookup(const BigVector<double>& prefix) : prefix_(prefix) {
+    const size_t nt = prefix.size() - 1;
+    total_ = prefix[nt];
+    buckets_ = std::max<size_t>(1, nt / 8);
+    // first_[b] = upper_bound(prefix, edge(b)); first_[buckets_] = end.
+    first_.resize(buckets_ + 1);
+    size_t i = 0;
+    for (size_t b = 0; b < buckets_; ++b) {
+      const double e = edge(b);
+      while (i < prefix.size() && prefix[i] <= e) ++i;
+      first_[b] = i;
+    }
+    first_[buckets_] = prefix.size();
+  }
+  size_t upperBound(double u) const {  // u in [0, total)
+    size_t b = std::min(buckets_ - 1, static_cast<size_t>(u / total_ * double(buckets_)));
+    while (b > 0 && u < edge(b)) --b;  // now edge(b) <= u < edge(b + 1) (or b is the last)
+    while (b + 1 < buckets_ && u >= edge(b + 1)) ++b;
+    return std::upper_bound(prefix_.begin() + first_[b], prefix_.begin() + first_[b + 1], u) - prefix_.begin();
+  }
+
+ private:
+  double edge(size_t b) const { return total_ * (double(b) / double(buckets_)); }
+  const BigVector<double>& prefix_;
+  double total_ = 0.0;
+  size_t buckets_ = 1;
+  BigVector<size_t> first_;
+};
+
+}  // namespace
+
 AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   // Prefix sums of the triangle areas; candidate j picks a uniformly distributed
   // point of the total area. Independent draws, not strata: stratifying along the
   // triangle order spread candidates more evenly inside small triangles than inside
   // large ones, and dart throwing then kept 5% more particles per unit area on the
   // finely triangulated half of unevenSphere().
-  const size_t nt = soup.triangles.size();
-  std::vector<double> prefix(nt + 1, 0.0);
+  const long nt = static_cast<long>(soup.triangles.size());
+  BigVector<double> prefix(nt + 1, 0.0);
   auto corner = [&](size_t t, int k) -> const Vec3& { return soup.positions[soup.triangles[t][k]]; };
-  for (size_t t = 0; t < nt; ++t)
-    prefix[t + 1] = prefix[t] + 0.5 * (corner(t, 1) - corner(t, 0)).cross(corner(t, 2) - corner(t, 0)).norm();
+#pragma omp parallel for schedule(static)
+  for (long t = 0; t < nt; ++t)  // areas (each its own slot), then summed in order
+    prefix[t + 1] = 0.5 * (corner(t, 1) - corner(t, 0)).cross(corner(t, 2) - corner(t, 0)).norm();
+  for (long t = 0; t < nt; ++t) prefix[t + 1] += prefix[t];
   AreaSamples out;
+  out.area = prefix[nt];
   if (count <= 0 || !(prefix[nt] > 0.0)) return out;
   out.position.resize(count);
   out.triangle.resize(count);
   const double total = prefix[nt];
+  const AreaLookup lookup(prefix);
 #pragma omp parallel for schedule(static)
   for (long j = 0; j < count; ++j) {
     const double u = std::min(hash01(seed, j, 0) * total, std::nextafter(total, 0.0));
-    const size_t t = std::min<size_t>(nt - 1, std::upper_bound(prefix.begin(), prefix.end(), u) - prefix.begin() - 1);
+    const size_t t = std::min<size_t>(nt - 1, lookup.upperBound(u) - 1);
     const double s = std::sqrt(hash01(seed, j, 1)), v = hash01(seed, j, 2);
     out.position[j] = (1.0 - s) * corner(t, 0) + (s * (1.0 - v)) * corner(t, 1) + (s * v) * corner(t, 2);
     out.triangle[j] = static_cast<int>(t);
@@ -91,8 +135,8 @@ namespace {
 // keep memory local (a fully random order was 10x slower: a cache miss per neighbour).
 constexpr int kBlockBits = 3;
 
-std::vector<int> throwingOrder(const PointGrid& grid, const std::vector<int>& original, unsigned seed) {
-  std::vector<int> order;
+BigVector<int> throwingOrder(const PointGrid& grid, const BigVector<int>& original, unsigned seed) {
+  BigVector<int> order;
   order.reserve(original.size());
   std::vector<std::pair<std::uint64_t, int>> run;
   for (int c = 0; c < grid.cellCount();) {
@@ -113,7 +157,7 @@ std::vector<int> throwingOrder(const PointGrid& grid, const std::vector<int>& or
 
 }  // namespace
 
-std::vector<int> poissonDiskSample(const std::vector<Vec3>& input, int target, double area, unsigned seed) {
+std::vector<int> poissonDiskSample(const BigVector<Vec3>& input, int target, double area, unsigned seed) {
   const int m = static_cast<int>(input.size());
   if (target >= m) return eliminateSamples(input, target, 1.0, seed);  // keeps all
   // Calibrate the radius over a few passes: with 3 candidates per particle the kept
@@ -121,16 +165,16 @@ std::vector<int> poissonDiskSample(const std::vector<Vec3>& input, int target, d
   const double aim = (1.0 + kSurplus) * target;
   double r = kRadiusGuess * std::sqrt(area / aim), cell = 0.0;
   CellSortedPoints sorted;
-  std::unique_ptr<PointGrid> grid;
-  std::vector<int> order, best;
+  BigVector<int> order;
+  std::vector<int> best;
   for (int pass = 0; pass < kMaxPasses; ++pass) {
     if (2.0 * r > cell) {  // (re)build with room for later, larger radii
       cell = 2.6 * r;
       sorted = sortIntoCells(input, cell);
-      grid = std::make_unique<PointGrid>(sorted.points, cell);
-      order = throwingOrder(*grid, sorted.original, seed);
+      sorted.grid->buildNeighbours();
+      order = throwingOrder(*sorted.grid, sorted.original, seed);
     }
-    std::vector<int> kept = throwDarts(sorted.points, order, *grid, r);
+    std::vector<int> kept = throwDarts(sorted.points, order, *sorted.grid, r);
     for (int& k : kept) k = sorted.original[k];
     const double n = double(kept.size());
     if (better(kept, best, target)) best = std::move(kept);
@@ -138,7 +182,7 @@ std::vector<int> poissonDiskSample(const std::vector<Vec3>& input, int target, d
     r *= std::pow(n / aim, 1.0 / 1.4);
   }
   // Trim the surplus with weighted elimination at the Poisson spacing of `target`.
-  std::vector<Vec3> bestPts(best.size());
+  BigVector<Vec3> bestPts(best.size());
   for (size_t k = 0; k < best.size(); ++k) bestPts[k] = input[best[k]];
   const std::vector<int> trimmed = eliminateSamples(bestPts, target, poissonSpacing(area, target), seed);
   std::vector<int> out(trimmed.size());

@@ -2,6 +2,7 @@
 // input is the base mesh of a Loop subdivision; the refined vertices seed the particles).
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <unordered_set>
@@ -92,15 +93,88 @@ long loopVertexCount(const RefinedMesh& control, int levels) {
 
 namespace {
 
-RefinedMesh refineControl(const RefinedMesh& control, int levels) {
-  if (levels < 0) throw Error(Error::Kind::Usage, "", "Loop subdivision levels must be >= 0");
-  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "Loop subdivision: no non-degenerate faces");
-  if (levels == 0) return control;
-  if (loopVertexCount(control, levels) > kMaxRefinedVertices)
-    throw Error(Error::Kind::Usage, "", "Loop subdivision: " + std::to_string(levels) + " levels would exceed " +
-                                            std::to_string(kMaxRefinedVertices) + " vertices");
+// True if OpenSubdiv's next Loop step from `level` applies only the smooth masks: a
+// closed 2-manifold with no sharpness (every edge with two faces, every vertex
+// smooth), so every child vertex is smooth too.
+bool smoothClosed(const Far::TopologyLevel& level) {
+  bool ok = true;
+#pragma omp parallel for schedule(static) reduction(&& : ok)
+  for (int e = 0; e < level.GetNumEdges(); ++e)
+    ok = ok && level.GetEdgeFaces(e).size() == 2 && !level.IsEdgeNonManifold(e) && !level.IsEdgeBoundary(e) &&
+         level.GetEdgeSharpness(e) == 0.0f;
+#pragma omp parallel for schedule(static) reduction(&& : ok)
+  for (int v = 0; v < level.GetNumVertices(); ++v)
+    ok = ok && level.GetVertexRule(v) == Sdc::Crease::RULE_SMOOTH && !level.IsVertexNonManifold(v) &&
+         !level.IsVertexBoundary(v) && level.GetVertexSharpness(v) == 0.0f;
+  return ok;
+}
+
+// One Loop step from a smoothClosed level, as OpenSubdiv's RefineUniform + 
+// PrimvarRefinerReal<double>::Interpolate would do it, bit for bit: the same child
+// numbering (vertex children first, then edge children; child faces 4f..4f+3), the
+// same masks (Sdc::Scheme<SCHEME_LOOP>::assignSmoothMaskFor{Edge,Vertex}) applied in
+// the same order (interpFromEdges, interpFromVerts). Every child writes only its own
+// slot, in parallel; OpenSubdiv would build the whole last level's topology for this.
+RefinedMesh loopStepSmooth(const Far::TopologyLevel& level, const std::vector<Point>& src) {
+  const int nv = level.GetNumVertices(), ne = level.GetNumEdges(), nf = level.GetNumFaces();
+  RefinedMesh out;
+  out.positions.resize(static_cast<size_t>(nv) + ne);
+#pragma omp parallel for schedule(static)
+  for (int e = 0; e < ne; ++e) {
+    const Far::ConstIndexArray ev = level.GetEdgeVertices(e), ef = level.GetEdgeFaces(e);
+    Point p;
+    p.Clear();
+    p.AddWithWeight(src[ev[0]], double(0.375f));
+    p.AddWithWeight(src[ev[1]], double(0.375f));
+    for (int i = 0; i < ef.size(); ++i) {
+      const Far::ConstIndexArray fe = level.GetFaceEdges(ef[i]), fv = level.GetFaceVertices(ef[i]);
+      int eInFace = 0;
+      while (fe[eInFace] != e) ++eInFace;
+      int vInFace = eInFace + 2;
+      if (vInFace >= fv.size()) vInFace -= fv.size();
+      p.AddWithWeight(src[fv[vInFace]], double(0.125f));
+    }
+    out.positions[static_cast<size_t>(nv) + e] = p.p;
+  }
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < nv; ++v) {
+    const Far::ConstIndexArray ve = level.GetVertexEdges(v);
+    const int valence = level.GetVertexFaces(v).size();
+    double eWeight = double(0.0625f), vWeight = double(0.625f);
+    if (valence != 6) {  // literally assignSmoothMaskForVertex
+      const double dValence = double(valence);
+      const double invValence = 1.0f / dValence;
+      const double cosTheta = std::cos(M_PI * 2.0f * invValence);
+      const double beta = 0.25f * cosTheta + 0.375f;
+      eWeight = double((0.625f - (beta * beta)) * invValence);
+      vWeight = double(1.0f - (eWeight * dValence));
+    }
+    Point p;
+    p.Clear();
+    for (int i = 0; i < ve.size(); ++i) {
+      const Far::ConstIndexArray ev = level.GetEdgeVertices(ve[i]);
+      p.AddWithWeight(src[ev[0] == v ? ev[1] : ev[0]], eWeight);
+    }
+    p.AddWithWeight(src[v], vWeight);
+    out.positions[v] = p.p;
+  }
+  out.triangles.resize(4 * static_cast<size_t>(nf));
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nf; ++f) {
+    const Far::ConstIndexArray fv = level.GetFaceVertices(f), fe = level.GetFaceEdges(f);
+    const int c0 = fv[0], c1 = fv[1], c2 = fv[2], e0 = nv + fe[0], e1 = nv + fe[1], e2 = nv + fe[2];
+    out.triangles[4 * size_t(f) + 0] = {c0, e0, e2};
+    out.triangles[4 * size_t(f) + 1] = {e0, c1, e1};
+    out.triangles[4 * size_t(f) + 2] = {e2, e1, c2};
+    out.triangles[4 * size_t(f) + 3] = {e1, e2, e0};
+  }
+  return out;
+}
+
+// OpenSubdiv's refiner over the control topology (SCHEME_LOOP, boundary
+// VTX_BOUNDARY_EDGE_AND_CORNER).
+std::unique_ptr<Far::TopologyRefiner> makeRefiner(const RefinedMesh& control) {
   silenceOpenSubdiv();
-  // Topology: one descriptor over the control triangles.
   const int nf = static_cast<int>(control.triangles.size());
   std::vector<int> vertsPerFace(nf, 3), indices(3 * static_cast<size_t>(nf));
   for (int f = 0; f < nf; ++f)
@@ -115,18 +189,46 @@ RefinedMesh refineControl(const RefinedMesh& control, int levels) {
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   std::unique_ptr<Far::TopologyRefiner> refiner(Factory::Create(desc, Factory::Options(Sdc::SCHEME_LOOP, sdc)));
   if (!refiner) throw Error(Error::Kind::Runtime, "", "Loop subdivision: OpenSubdiv rejected the topology");
-  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(levels));
-  // Positions, level by level (two buffers).
-  Far::PrimvarRefinerReal<double> primvar(*refiner);
+  return refiner;
+}
+
+// OpenSubdiv's uniform refinement to `levels` (full topology in the last level if
+// asked), positions interpolated level by level (two buffers).
+std::vector<Point> refineWithOpenSubdiv(Far::TopologyRefiner& refiner, const RefinedMesh& control, int levels,
+                                        bool fullTopologyInLastLevel) {
   std::vector<Point> src(control.positions.size()), dst;
   for (size_t i = 0; i < src.size(); ++i) src[i].p = control.positions[i];
+  if (levels == 0) return src;
+  Far::TopologyRefiner::UniformOptions options(levels);
+  options.fullTopologyInLastLevel = fullTopologyInLastLevel;
+  refiner.RefineUniform(options);
+  Far::PrimvarRefinerReal<double> primvar(refiner);
   for (int l = 1; l <= levels; ++l) {
-    dst.assign(refiner->GetLevel(l).GetNumVertices(), Point{Vec3::Zero()});
+    dst.assign(refiner.GetLevel(l).GetNumVertices(), Point{Vec3::Zero()});
     Point* s = src.data();
     Point* d = dst.data();
     primvar.Interpolate(l, s, d);
     std::swap(src, dst);
   }
+  return src;
+}
+
+RefinedMesh refineControl(const RefinedMesh& control, int levels) {
+  if (levels < 0) throw Error(Error::Kind::Usage, "", "Loop subdivision levels must be >= 0");
+  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "Loop subdivision: no non-degenerate faces");
+  if (levels == 0) return control;
+  if (loopVertexCount(control, levels) > kMaxRefinedVertices)
+    throw Error(Error::Kind::Usage, "", "Loop subdivision: " + std::to_string(levels) + " levels would exceed " +
+                                            std::to_string(kMaxRefinedVertices) + " vertices");
+  // The last level (3/4 of the work) by hand when only smooth masks apply there.
+  {
+    std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
+    const std::vector<Point> src = refineWithOpenSubdiv(*refiner, control, levels - 1, true);
+    const Far::TopologyLevel& parent = refiner->GetLevel(levels - 1);
+    if (smoothClosed(parent)) return loopStepSmooth(parent, src);
+  }
+  std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
+  std::vector<Point> src = refineWithOpenSubdiv(*refiner, control, levels, false);
   // Output: the last level's vertices and triangles.
   const Far::TopologyLevel& last = refiner->GetLevel(levels);
   RefinedMesh out;

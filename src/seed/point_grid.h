@@ -4,12 +4,15 @@
 // their cells so that neighbouring queries touch neighbouring memory.
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <numeric>
 #include <vector>
 
 #include "hatch/core/types.h"
+#include "big_buffer.h"
 #include "hatch/geometry/morton.h"
 
 namespace hatch::detail {
@@ -25,11 +28,48 @@ inline std::uint64_t splitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
+// Sorts (key, index) pairs whose indices are 0, 1, ..., n-1 in order into the order
+// std::sort would give (by key, then index): a stable LSD radix sort on the key bits
+// in use, 11 bits a pass, over a fixed number of blocks (per-block histograms), so
+// the result does not depend on the thread count.
+inline void radixSortKeyed(BigVector<std::pair<std::uint64_t, int>>& a) {
+  constexpr int kRadix = 11, kBlocks = 16;
+  constexpr size_t kBuckets = size_t(1) << kRadix;
+  const long n = static_cast<long>(a.size());
+  if (n < 2) return;
+  std::uint64_t used = 0;
+  for (const auto& e : a) used |= e.first;
+  const int bits = 64 - std::countl_zero(used);
+  BigVector<std::pair<std::uint64_t, int>> tmp(a.size());
+  std::vector<size_t> slot(kBlocks * kBuckets);
+  auto blockBegin = [n](int b) { return n * b / kBlocks; };
+  for (int shift = 0; shift < bits; shift += kRadix) {
+    std::fill(slot.begin(), slot.end(), size_t(0));
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < kBlocks; ++b)
+      for (long i = blockBegin(b); i < blockBegin(b + 1); ++i) ++slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))];
+    size_t sum = 0;  // exclusive prefix: digit-major, block-minor (stable)
+    for (size_t d = 0; d < kBuckets; ++d)
+      for (int b = 0; b < kBlocks; ++b) {
+        const size_t c = slot[b * kBuckets + d];
+        slot[b * kBuckets + d] = sum;
+        sum += c;
+      }
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < kBlocks; ++b)
+      for (long i = blockBegin(b); i < blockBegin(b + 1); ++i)
+        tmp[slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))]++] = a[i];
+    a.swap(tmp);
+  }
+}
+
 class PointGrid {
  public:
-  // `points` must outlive the grid. `cell` > 0 (model units); it is enlarged if the
-  // points' extent would need more than 2^20 cells along an axis.
-  PointGrid(const std::vector<Vec3>& points, double cell) : points_(points) {
+  // `points` (a contiguous container of Vec3) must outlive the grid, unmoved. `cell`
+  // > 0 (model units); it is enlarged if the points' extent would need more than 2^20
+  // cells along an axis.
+  template <class Points>
+  PointGrid(const Points& points, double cell) : points_(points.data()), n_(points.size()) {
     Vec3 lo = Vec3::Constant(0.0), hi = Vec3::Constant(0.0);
     if (!points.empty()) lo = hi = points[0];
     for (const Vec3& p : points) {
@@ -43,7 +83,19 @@ class PointGrid {
   }
 
   // Point indices in cell (Morton) order: a good order to process queries in.
-  const std::vector<int>& order() const { return order_; }
+  const BigVector<int>& order() const { return order_; }
+
+  // The grid `from` would be over its points copied in from.order() (to `sorted`):
+  // the same cells, identity order; what PointGrid(sorted, from.cell()) would build.
+  template <class Points>
+  PointGrid(const Points& sorted, const PointGrid& from)
+      : points_(sorted.data()), n_(sorted.size()), cell_(from.cell_), origin_(from.origin_),
+        cellKeys_(from.cellKeys_), cellStart_(from.cellStart_), table_(from.table_), mask_(from.mask_) {
+    order_.resize(n_);
+    cellOf_.resize(n_);
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < static_cast<long>(n_); ++k) order_[k] = static_cast<int>(k), cellOf_[k] = from.cellOf_[from.order_[k]];
+  }
   double cell() const { return cell_; }
   // Non-empty cells in Morton order: key and the range [cellBegin(c), cellBegin(c+1)) of order().
   int cellCount() const { return static_cast<int>(cellKeys_.size()); }
@@ -72,6 +124,45 @@ class PointGrid {
         }
   }
 
+  // The same visits, in the same order, as forEachInOctant(points[i], f) for one of
+  // the grid's own points, from a table of each cell's 27 neighbours (built once,
+  // on the first call of buildNeighbours(), which must precede this).
+  template <class F>
+  void forEachInOctantOf(int i, F&& f) const {
+    const int c = cellOf_[i];
+    int off[3];
+    for (int a = 0; a < 3; ++a) {
+      const double u = (points_[i][a] - origin_[a]) / cell_;
+      off[a] = u - std::floor(u) < 0.5 ? 0 : 1;  // first neighbour index along the axis: -1 or 0, plus 1
+    }
+    const int* nb = &neighbours_[size_t(27) * c];
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int n = nb[(off[2] + dz) * 9 + (off[1] + dy) * 3 + off[0] + dx];
+          if (n < 0) continue;
+          for (int k = cellStart_[n]; k < cellStart_[n + 1]; ++k) f(order_[k]);
+        }
+  }
+
+  // For every non-empty cell, the indices of the 27 cells around it (-1 if empty),
+  // z-major; needed by forEachInOctantOf.
+  void buildNeighbours() {
+    neighbours_.assign(size_t(27) * cellKeys_.size(), -1);
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < static_cast<long>(cellKeys_.size()); ++c) {
+      const Eigen::Matrix<std::int64_t, 3, 1> at = cellCoord(c);
+      const std::int64_t cx = at[0], cy = at[1], cz = at[2];
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const std::int64_t x = cx + dx, y = cy + dy, z = cz + dz;
+            if (x < 0 || y < 0 || z < 0 || x >= kMaxCoord || y >= kMaxCoord || z >= kMaxCoord) continue;
+            neighbours_[27 * c + (dz + 1) * 9 + (dy + 1) * 3 + dx + 1] = findCell(mortonKey(x, y, z));
+          }
+    }
+  }
+
   // Calls f(j) for every point j in the (2k+1)^3 cells around q's cell (k >= 1 covers
   // every point within k x cell of q). Visits cells, and points within a cell, in a
   // fixed order.
@@ -96,23 +187,41 @@ class PointGrid {
     const double c = std::floor((v - origin_[axis]) / cell_);
     return c < 0.0 ? -2 : (c >= double(kMaxCoord) ? kMaxCoord + 1 : static_cast<std::int64_t>(c));
   }
+  // Integer coordinates of cell c (inverse of the Morton key).
+  static std::uint64_t compactBits(std::uint64_t x) {  // inverse of spreadBits
+    x &= 0x1249249249249249ULL;
+    x = (x | x >> 2) & 0x10c30c30c30c30c3ULL;
+    x = (x | x >> 4) & 0x100f00f00f00f00fULL;
+    x = (x | x >> 8) & 0x1f0000ff0000ffULL;
+    x = (x | x >> 16) & 0x1f00000000ffffULL;
+    x = (x | x >> 32) & 0x1fffffULL;
+    return x;
+  }
+  Eigen::Matrix<std::int64_t, 3, 1> cellCoord(long c) const {
+    const std::uint64_t key = cellKeys_[c];
+    return {static_cast<std::int64_t>(compactBits(key)), static_cast<std::int64_t>(compactBits(key >> 1)),
+            static_cast<std::int64_t>(compactBits(key >> 2))};
+  }
   std::uint64_t keyOf(const Vec3& p) const { return mortonKey(coord(p.x(), 0), coord(p.y(), 1), coord(p.z(), 2)); }
 
   void build() {
-    const size_t n = points_.size();
-    std::vector<std::pair<std::uint64_t, int>> keyed(n);
+    const size_t n = n_;
+    BigVector<std::pair<std::uint64_t, int>> keyed(n);
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < static_cast<long>(n); ++i) keyed[i] = {keyOf(points_[i]), static_cast<int>(i)};
-    if (!std::is_sorted(keyed.begin(), keyed.end())) std::sort(keyed.begin(), keyed.end());
+    if (!std::is_sorted(keyed.begin(), keyed.end())) radixSortKeyed(keyed);  // = std::sort: indices ascend
     order_.resize(n);
-    std::vector<std::uint64_t> keys(n);
-    for (size_t i = 0; i < n; ++i) order_[i] = keyed[i].second, keys[i] = keyed[i].first;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < static_cast<long>(n); ++i) order_[i] = keyed[i].second;
     // Cells: runs of equal keys; an open-addressing table from key to cell.
-    for (size_t i = 0; i < n; ++i)
-      if (i == 0 || keys[i] != keys[i - 1]) {
-        cellKeys_.push_back(keys[i]);
+    cellOf_.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      if (i == 0 || keyed[i].first != keyed[i - 1].first) {
+        cellKeys_.push_back(keyed[i].first);
         cellStart_.push_back(static_cast<int>(i));
       }
+      cellOf_[keyed[i].second] = static_cast<int>(cellKeys_.size()) - 1;
+    }
     cellStart_.push_back(static_cast<int>(n));
     size_t cap = 16;
     while (cap < 2 * cellKeys_.size()) cap *= 2;
@@ -133,29 +242,36 @@ class PointGrid {
     }
   }
 
-  const std::vector<Vec3>& points_;
+  const Vec3* points_;
+  size_t n_;
   double cell_ = 1.0;
   Vec3 origin_ = Vec3::Zero();
-  std::vector<int> order_;
-  std::vector<std::uint64_t> cellKeys_;
-  std::vector<int> cellStart_;
-  std::vector<int> table_;
+  BigVector<int> order_;
+  BigVector<std::uint64_t> cellKeys_;
+  BigVector<int> cellStart_;
+  BigVector<int> table_;
   size_t mask_ = 0;
+  BigVector<int> cellOf_;      // cell of each point (index into points_)
+  BigVector<int> neighbours_;  // buildNeighbours(): 27 per cell
 };
 
 // Points copied into the Morton order of their cells (`cell` model units):
-// points[k] = input[original[k]]. A PointGrid over them then walks memory in order.
+// points[k] = input[original[k]], and the PointGrid over them (it walks memory in order).
 struct CellSortedPoints {
-  std::vector<Vec3> points;
-  std::vector<int> original;
+  BigVector<Vec3> points;
+  BigVector<int> original;
+  std::unique_ptr<PointGrid> grid;  // over `points`
 };
 
-inline CellSortedPoints sortIntoCells(const std::vector<Vec3>& input, double cell) {
+template <class Points>
+CellSortedPoints sortIntoCells(const Points& input, double cell) {
   CellSortedPoints out;
   const PointGrid grid(input, cell);
   out.original = grid.order();
   out.points.resize(input.size());
-  for (size_t k = 0; k < input.size(); ++k) out.points[k] = input[out.original[k]];
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < static_cast<long>(input.size()); ++k) out.points[k] = input[out.original[k]];
+  out.grid = std::make_unique<PointGrid>(out.points, grid);
   return out;
 }
 

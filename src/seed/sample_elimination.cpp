@@ -23,7 +23,7 @@ namespace {
 // Indexed binary max-heap on (weight, tie) over point ids; supports decrease-key.
 class EliminationHeap {
  public:
-  EliminationHeap(const std::vector<double>& weight, const std::vector<std::uint64_t>& tie)
+  EliminationHeap(const BigVector<double>& weight, const BigVector<std::uint64_t>& tie)
       : w_(weight), tie_(tie), heap_(weight.size()), pos_(weight.size()) {
     for (size_t i = 0; i < heap_.size(); ++i) heap_[i] = static_cast<int>(i), pos_[i] = static_cast<int>(i);
     for (long i = static_cast<long>(heap_.size()) / 2 - 1; i >= 0; --i) siftDown(i);
@@ -58,14 +58,14 @@ class EliminationHeap {
     heap_[i] = id;
     pos_[id] = static_cast<int>(i);
   }
-  const std::vector<double>& w_;
-  const std::vector<std::uint64_t>& tie_;
-  std::vector<int> heap_, pos_;
+  const BigVector<double>& w_;
+  const BigVector<std::uint64_t>& tie_;
+  BigVector<int> heap_, pos_;
 };
 
 }  // namespace
 
-std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, double radius, unsigned seed) {
+std::vector<int> eliminateSamples(const BigVector<Vec3>& input, int target, double radius, unsigned seed) {
   const int m = static_cast<int>(input.size());
   std::vector<int> kept;
   if (target >= m) {
@@ -76,34 +76,36 @@ std::vector<int> eliminateSamples(const std::vector<Vec3>& input, int target, do
   // Work on a copy in cell order (neighbours close in memory); ties by original index.
   // Cells of 2 x radius: the 2 x 2 x 2 cells nearest a point hold its neighbourhood.
   const CellSortedPoints sorted = sortIntoCells(input, 2.0 * radius);
-  const std::vector<Vec3>& points = sorted.points;
-  const PointGrid grid(points, 2.0 * radius);
+  const BigVector<Vec3>& points = sorted.points;
+  PointGrid& grid = *sorted.grid;
+  grid.buildNeighbours();
   const double r2 = radius * radius;
   auto weight = [&](double d2) {  // eq. 1, (1 - d / radius)^alpha with alpha = 8
     const double x = 1.0 - std::sqrt(d2) / radius, x2 = x * x, x4 = x2 * x2;
     return x4 * x4;
   };
   // Initial weights: every neighbour within radius (each point writes its own slot).
-  std::vector<double> w(m, 0.0);
+  BigVector<double> w(m, 0.0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < m; ++i) {
     double sum = 0.0;
-    grid.forEachInOctant(points[i], [&](int j) {
+    grid.forEachInOctantOf(i, [&](int j) {
       const double d2 = (points[j] - points[i]).squaredNorm();
       if (j != i && d2 < r2) sum += weight(d2);
     });
     w[i] = sum;
   }
-  std::vector<std::uint64_t> tie(m);
+  BigVector<std::uint64_t> tie(m);
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < m; ++i) tie[i] = splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(sorted.original[i]));
   // Eliminate the heaviest point until `target` remain; its neighbours get lighter.
   EliminationHeap heap(w, tie);
-  std::vector<char> alive(m, 1);
+  BigVector<char> alive(m, 1);
   for (int left = m; left > target; --left) {
     const int i = heap.top();
     heap.pop();
     alive[i] = 0;
-    grid.forEachInOctant(points[i], [&](int j) {
+    grid.forEachInOctantOf(i, [&](int j) {
       if (!alive[j]) return;
       const double d2 = (points[j] - points[i]).squaredNorm();
       if (d2 < r2) {

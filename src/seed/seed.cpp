@@ -29,20 +29,22 @@ double soupArea(const TriangleSoup& soup) {
 
 // Closest input-surface point of every refined vertex, queried in Morton order
 // (cache-friendly BVH walks); each query writes its own slot.
-std::vector<SurfacePoint> projectOntoSurface(const std::vector<Vec3>& positions, const TriangleIndex& surface) {
+template <class Points>
+detail::BigVector<SurfacePoint> projectOntoSurface(const Points& positions, const TriangleIndex& surface) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (!positions.empty()) lo = hi = positions[0];
   for (const Vec3& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const detail::PointGrid grid(positions, std::max((hi - lo).maxCoeff(), 1e-300) / double(1 << 16));
-  const std::vector<int>& order = grid.order();
-  std::vector<SurfacePoint> out(positions.size());
+  // (The order only affects speed; cells of 1/1024 of the extent: 30-bit keys, a cheap sort.)
+  const detail::PointGrid grid(positions, std::max((hi - lo).maxCoeff(), 1e-300) / double(1 << 10));
+  const auto& order = grid.order();
+  detail::BigVector<SurfacePoint> out(positions.size());
 #pragma omp parallel for schedule(dynamic, 4096)
   for (long k = 0; k < static_cast<long>(order.size()); ++k) out[order[k]] = surface.closest(positions[order[k]]);
   return out;
 }
 
 // A third of each incident triangle's area (on the projected positions), per vertex.
-std::vector<double> vertexAreas(const std::vector<Tri>& triangles, const std::vector<SurfacePoint>& proj) {
+std::vector<double> vertexAreas(const std::vector<Tri>& triangles, const detail::BigVector<SurfacePoint>& proj) {
   std::vector<double> area(proj.size(), 0.0);
   for (const Tri& f : triangles) {
     const Vec3& a = proj[f[0]].position;
@@ -65,20 +67,28 @@ ParticleSet emptyParticles(size_t n) {
   return ps;
 }
 
-// Particles reordered along a Morton (Z-) curve of cells about one spacing wide, so
-// that neighbours in space are neighbours in memory for the solver's queries.
-ParticleSet mortonOrdered(const ParticleSet& in) {
-  const detail::PointGrid grid(in.position, std::max(in.spacing, 1e-300));
-  const std::vector<int>& order = grid.order();
-  ParticleSet out = in;
-  for (size_t k = 0; k < order.size(); ++k) {
+// Particles at the projected points, in the Morton (Z-) order of cells about one
+// spacing (sqrt(A / n)) wide, so that neighbours in space are neighbours in memory for
+// the solver's queries; mass(i) is point i's mass.
+template <class Mass>
+ParticleSet particlesInMortonOrder(const detail::BigVector<SurfacePoint>& proj, const TriangleIndex& surface,
+                                   double totalArea, Mass&& mass) {
+  detail::BigVector<Vec3> position(proj.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < static_cast<long>(proj.size()); ++i) position[i] = proj[i].position;
+  ParticleSet ps = emptyParticles(proj.size());
+  ps.spacing = std::sqrt(totalArea / double(ps.size()));
+  const detail::PointGrid grid(position, std::max(ps.spacing, 1e-300));
+  const auto& order = grid.order();
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < static_cast<long>(order.size()); ++k) {
     const int i = order[k];
-    out.position[k] = in.position[i];
-    out.triangle[k] = in.triangle[i];
-    out.normal[k] = in.normal[i];
-    out.mass[k] = in.mass[i];
+    ps.position[k] = proj[i].position;
+    ps.triangle[k] = proj[i].triangle;
+    ps.normal[k] = surface.normal(proj[i].triangle);
+    ps.mass[k] = mass(i);
   }
-  return out;  // velocity, density and pressure are uniform at rest
+  return ps;  // velocity, density and pressure are uniform at rest
 }
 
 }  // namespace
@@ -129,17 +139,9 @@ ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, con
   const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
   if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   const RefinedMesh refined = detail::loopRefineControl(control, chooseLoopLevel(control, params));
-  const std::vector<SurfacePoint> proj = projectOntoSurface(refined.positions, surface);
+  const detail::BigVector<SurfacePoint> proj = projectOntoSurface(refined.positions, surface);
   const std::vector<double> area = vertexAreas(refined.triangles, proj);
-  ParticleSet ps = emptyParticles(proj.size());
-  for (size_t i = 0; i < proj.size(); ++i) {
-    ps.position[i] = proj[i].position;
-    ps.triangle[i] = proj[i].triangle;
-    ps.normal[i] = surface.normal(proj[i].triangle);
-    ps.mass[i] = kRho0 * area[i];
-  }
-  ps.spacing = std::sqrt(totalArea / double(ps.size()));
-  return ps;
+  return particlesInMortonOrder(proj, surface, totalArea, [&](int i) { return kRho0 * area[i]; });
 }
 
 // SeedingMode::Uniform: Loop-refine the input (uniformLoopLevel), draw even
@@ -158,19 +160,12 @@ ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, 
   const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles)};
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
   const detail::AreaSamples cand = detail::sampleByArea(fine, count, params.seed);
-  const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, soupArea(fine), params.seed);
-  std::vector<Vec3> kept(ids.size());
+  const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, cand.area, params.seed);
+  detail::BigVector<Vec3> kept(ids.size());
   for (size_t k = 0; k < ids.size(); ++k) kept[k] = cand.position[ids[k]];
-  const std::vector<SurfacePoint> proj = projectOntoSurface(kept, surface);
-  ParticleSet ps = emptyParticles(proj.size());
-  for (size_t k = 0; k < proj.size(); ++k) {
-    ps.position[k] = proj[k].position;
-    ps.triangle[k] = proj[k].triangle;
-    ps.normal[k] = surface.normal(proj[k].triangle);
-    ps.mass[k] = kRho0 * totalArea / double(proj.size());
-  }
-  ps.spacing = std::sqrt(totalArea / double(ps.size()));
-  return ps;
+  const detail::BigVector<SurfacePoint> proj = projectOntoSurface(kept, surface);
+  const double mass = kRho0 * totalArea / double(proj.size());
+  return particlesInMortonOrder(proj, surface, totalArea, [&](int) { return mass; });
 }
 
 }  // namespace
@@ -181,8 +176,8 @@ ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface
     throw Error(Error::Kind::Usage, "", "seeding: the TriangleIndex was not built from this mesh");
   const double totalArea = soupArea(soup);
   if (!(totalArea > 0.0)) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
-  return mortonOrdered(params.mode == SeedingMode::Loop ? seedLoop(soup, surface, params, totalArea)
-                                                        : seedUniform(soup, surface, params, totalArea));
+  return params.mode == SeedingMode::Loop ? seedLoop(soup, surface, params, totalArea)
+                                         : seedUniform(soup, surface, params, totalArea);
 }
 
 }  // namespace hatch

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "big_buffer.h"
 #include "hatch/core/types.h"
 #include "hatch/seed/seed.h"
 
@@ -17,12 +18,13 @@ RefinedMesh loopRefineControl(const RefinedMesh& control, int levels);
 // most, w(d) = (1 - d/radius)^8 (no weight limiting: see the .cpp). Ties go by a
 // hash of (seed, index). Returns the kept indices, ascending. All points are kept if
 // target >= points.size().
-std::vector<int> eliminateSamples(const std::vector<Vec3>& points, int target, double radius, unsigned seed);
+std::vector<int> eliminateSamples(const BigVector<Vec3>& points, int target, double radius, unsigned seed);
 
 // Points sampled on the triangles of a soup, evenly by area.
 struct AreaSamples {
-  std::vector<Vec3> position;  // model coordinates, on triangle[i] (up to rounding)
-  std::vector<int> triangle;   // index into soup.triangles
+  BigVector<Vec3> position;  // model coordinates, on triangle[i] (up to rounding)
+  BigVector<int> triangle;   // index into soup.triangles
+  double area = 0.0;           // the soup's total triangle area (summed in triangle order)
 };
 
 // `count` independent points uniformly distributed over the total triangle area
@@ -35,6 +37,6 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed);
 // Poisson-disk set: dart throwing in a seeded order at a radius calibrated (a few
 // passes) to keep about 4% more than `target`, then eliminateSamples down to target.
 // `area` is the sampled surface's area (model units^2).
-std::vector<int> poissonDiskSample(const std::vector<Vec3>& points, int target, double area, unsigned seed);
+std::vector<int> poissonDiskSample(const BigVector<Vec3>& points, int target, double area, unsigned seed);
 
 }  // namespace hatch::detail

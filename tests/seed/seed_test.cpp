@@ -235,6 +235,35 @@ TEST(SeedParticles, DeterministicAcrossRunsAndThreads) {
   }
 }
 
+// Every parallel step (candidates, grids, radix sorts, the hand-made last Loop level
+// on closed meshes, projection) writes only its own slots over fixed blocks: 1 and 2
+// OpenMP threads give the same particles, on closed meshes (the smooth last-level
+// path) and on meshes with boundary, T-junctions or non-manifold edges (OpenSubdiv
+// throughout).
+TEST(SeedParticles, IdenticalWithOneAndTwoThreadsOnTheSuite) {
+  const std::set<std::string> names = {"icosphere", "torus", "flat_patch", "uneven_sphere", "non_manifold", "spot.obj"};
+  int tested = 0;
+  for (const auto& m : test::meshSuite()) {
+    if (!names.count(m.name)) continue;
+    ++tested;
+    const TriangleIndex index(m.soup);
+    for (SeedingMode mode : {SeedingMode::Uniform, SeedingMode::Loop}) {
+      SeedParams p;
+      p.particles = 20000;
+      p.mode = mode;
+      const int saved = omp_get_max_threads();
+      omp_set_num_threads(1);
+      const ParticleSet one = seedParticles(m.soup, index, p);
+      omp_set_num_threads(2);
+      const ParticleSet two = seedParticles(m.soup, index, p);
+      omp_set_num_threads(saved);
+      EXPECT_TRUE(identical(one, two)) << m.name << (mode == SeedingMode::Uniform ? " uniform" : " loop");
+      EXPECT_EQ(one.spacing, two.spacing) << m.name;
+    }
+  }
+  EXPECT_GE(tested, 5);
+}
+
 // Particles come in a space-filling-curve order: consecutive ones are close.
 TEST(SeedParticles, SpatiallyCoherentOrder) {
   for (SeedingMode mode : {SeedingMode::Uniform, SeedingMode::Loop}) {
@@ -372,3 +401,4 @@ TEST(SeedTiming, DISABLED_RealModel) {
 
 }  // namespace
 }  // namespace hatch
+
