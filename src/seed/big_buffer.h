@@ -16,6 +16,10 @@
 
 namespace hatch::detail {
 
+// Loops over fewer items run on one thread: on a busy 2-core machine every parallel
+// region's barrier can cost a scheduler slice (ms), more than small loops take.
+inline constexpr long kMinParallel = 32768;
+
 template <class T>
 struct BigAllocator {
   using value_type = T;

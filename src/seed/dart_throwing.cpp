@@ -105,7 +105,7 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   const long nt = static_cast<long>(soup.triangles.size());
   BigVector<double> prefix(nt + 1, 0.0);
   auto corner = [&](size_t t, int k) -> const Vec3& { return soup.positions[soup.triangles[t][k]]; };
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(nt >= kMinParallel)
   for (long t = 0; t < nt; ++t)  // areas (each its own slot), then summed in order
     prefix[t + 1] = 0.5 * (corner(t, 1) - corner(t, 0)).cross(corner(t, 2) - corner(t, 0)).norm();
   for (long t = 0; t < nt; ++t) prefix[t + 1] += prefix[t];
@@ -116,7 +116,7 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   out.triangle.resize(count);
   const double total = prefix[nt];
   const AreaLookup lookup(prefix);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(count >= kMinParallel)
   for (long j = 0; j < count; ++j) {
     const double u = std::min(hash01(seed, j, 0) * total, std::nextafter(total, 0.0));
     const size_t t = std::min<size_t>(nt - 1, lookup.upperBound(u) - 1);

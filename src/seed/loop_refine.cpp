@@ -98,11 +98,11 @@ namespace {
 // smooth), so every child vertex is smooth too.
 bool smoothClosed(const Far::TopologyLevel& level) {
   bool ok = true;
-#pragma omp parallel for schedule(static) reduction(&& : ok)
+#pragma omp parallel for schedule(static) reduction(&& : ok) if(level.GetNumEdges() >= detail::kMinParallel)
   for (int e = 0; e < level.GetNumEdges(); ++e)
     ok = ok && level.GetEdgeFaces(e).size() == 2 && !level.IsEdgeNonManifold(e) && !level.IsEdgeBoundary(e) &&
          level.GetEdgeSharpness(e) == 0.0f;
-#pragma omp parallel for schedule(static) reduction(&& : ok)
+#pragma omp parallel for schedule(static) reduction(&& : ok) if(level.GetNumVertices() >= detail::kMinParallel)
   for (int v = 0; v < level.GetNumVertices(); ++v)
     ok = ok && level.GetVertexRule(v) == Sdc::Crease::RULE_SMOOTH && !level.IsVertexNonManifold(v) &&
          !level.IsVertexBoundary(v) && level.GetVertexSharpness(v) == 0.0f;
@@ -119,7 +119,7 @@ RefinedMesh loopStepSmooth(const Far::TopologyLevel& level, const std::vector<Po
   const int nv = level.GetNumVertices(), ne = level.GetNumEdges(), nf = level.GetNumFaces();
   RefinedMesh out;
   out.positions.resize(static_cast<size_t>(nv) + ne);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(ne >= detail::kMinParallel)
   for (int e = 0; e < ne; ++e) {
     const Far::ConstIndexArray ev = level.GetEdgeVertices(e), ef = level.GetEdgeFaces(e);
     Point p;
@@ -136,7 +136,7 @@ RefinedMesh loopStepSmooth(const Far::TopologyLevel& level, const std::vector<Po
     }
     out.positions[static_cast<size_t>(nv) + e] = p.p;
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(nv >= detail::kMinParallel)
   for (int v = 0; v < nv; ++v) {
     const Far::ConstIndexArray ve = level.GetVertexEdges(v);
     const int valence = level.GetVertexFaces(v).size();
@@ -159,7 +159,7 @@ RefinedMesh loopStepSmooth(const Far::TopologyLevel& level, const std::vector<Po
     out.positions[v] = p.p;
   }
   out.triangles.resize(4 * static_cast<size_t>(nf));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(nf >= detail::kMinParallel)
   for (int f = 0; f < nf; ++f) {
     const Far::ConstIndexArray fv = level.GetFaceVertices(f), fe = level.GetFaceEdges(f);
     const int c0 = fv[0], c1 = fv[1], c2 = fv[2], e0 = nv + fe[0], e1 = nv + fe[1], e2 = nv + fe[2];

@@ -45,7 +45,7 @@ inline void radixSortKeyed(BigVector<std::pair<std::uint64_t, int>>& a) {
   auto blockBegin = [n](int b) { return n * b / kBlocks; };
   for (int shift = 0; shift < bits; shift += kRadix) {
     std::fill(slot.begin(), slot.end(), size_t(0));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kMinParallel)
     for (int b = 0; b < kBlocks; ++b)
       for (long i = blockBegin(b); i < blockBegin(b + 1); ++i) ++slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))];
     size_t sum = 0;  // exclusive prefix: digit-major, block-minor (stable)
@@ -55,7 +55,7 @@ inline void radixSortKeyed(BigVector<std::pair<std::uint64_t, int>>& a) {
         slot[b * kBuckets + d] = sum;
         sum += c;
       }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(n >= kMinParallel)
     for (int b = 0; b < kBlocks; ++b)
       for (long i = blockBegin(b); i < blockBegin(b + 1); ++i)
         tmp[slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))]++] = a[i];
@@ -93,7 +93,7 @@ class PointGrid {
         cellKeys_(from.cellKeys_), cellStart_(from.cellStart_), table_(from.table_), mask_(from.mask_) {
     order_.resize(n_);
     cellOf_.resize(n_);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(n_) >= kMinParallel)
     for (long k = 0; k < static_cast<long>(n_); ++k) order_[k] = static_cast<int>(k), cellOf_[k] = from.cellOf_[from.order_[k]];
   }
   double cell() const { return cell_; }
@@ -149,7 +149,7 @@ class PointGrid {
   // z-major; needed by forEachInOctantOf.
   void buildNeighbours() {
     neighbours_.assign(size_t(27) * cellKeys_.size(), -1);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(cellKeys_.size()) >= kMinParallel)
     for (long c = 0; c < static_cast<long>(cellKeys_.size()); ++c) {
       const Eigen::Matrix<std::int64_t, 3, 1> at = cellCoord(c);
       const std::int64_t cx = at[0], cy = at[1], cz = at[2];
@@ -207,11 +207,11 @@ class PointGrid {
   void build() {
     const size_t n = n_;
     BigVector<std::pair<std::uint64_t, int>> keyed(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(n) >= kMinParallel)
     for (long i = 0; i < static_cast<long>(n); ++i) keyed[i] = {keyOf(points_[i]), static_cast<int>(i)};
     if (!std::is_sorted(keyed.begin(), keyed.end())) radixSortKeyed(keyed);  // = std::sort: indices ascend
     order_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(n) >= kMinParallel)
     for (long i = 0; i < static_cast<long>(n); ++i) order_[i] = keyed[i].second;
     // Cells: runs of equal keys; an open-addressing table from key to cell.
     cellOf_.resize(n);
@@ -269,7 +269,7 @@ CellSortedPoints sortIntoCells(const Points& input, double cell) {
   const PointGrid grid(input, cell);
   out.original = grid.order();
   out.points.resize(input.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(input.size()) >= kMinParallel)
   for (long k = 0; k < static_cast<long>(input.size()); ++k) out.points[k] = input[out.original[k]];
   out.grid = std::make_unique<PointGrid>(out.points, grid);
   return out;

@@ -86,7 +86,7 @@ std::vector<int> eliminateSamples(const BigVector<Vec3>& input, int target, doub
   };
   // Initial weights: every neighbour within radius (each point writes its own slot).
   BigVector<double> w(m, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(m >= kMinParallel)
   for (int i = 0; i < m; ++i) {
     double sum = 0.0;
     grid.forEachInOctantOf(i, [&](int j) {
@@ -96,7 +96,7 @@ std::vector<int> eliminateSamples(const BigVector<Vec3>& input, int target, doub
     w[i] = sum;
   }
   BigVector<std::uint64_t> tie(m);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(m >= kMinParallel)
   for (int i = 0; i < m; ++i) tie[i] = splitMix64((std::uint64_t(seed) << 32) ^ std::uint64_t(sorted.original[i]));
   // Eliminate the heaviest point until `target` remain; its neighbours get lighter.
   EliminationHeap heap(w, tie);

@@ -38,7 +38,7 @@ detail::BigVector<SurfacePoint> projectOntoSurface(const Points& positions, cons
   const detail::PointGrid grid(positions, std::max((hi - lo).maxCoeff(), 1e-300) / double(1 << 10));
   const auto& order = grid.order();
   detail::BigVector<SurfacePoint> out(positions.size());
-#pragma omp parallel for schedule(dynamic, 4096)
+#pragma omp parallel for schedule(dynamic, 4096) if(static_cast<long>(order.size()) >= detail::kMinParallel)
   for (long k = 0; k < static_cast<long>(order.size()); ++k) out[order[k]] = surface.closest(positions[order[k]]);
   return out;
 }
@@ -74,13 +74,13 @@ template <class Mass>
 ParticleSet particlesInMortonOrder(const detail::BigVector<SurfacePoint>& proj, const TriangleIndex& surface,
                                    double totalArea, Mass&& mass) {
   detail::BigVector<Vec3> position(proj.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(proj.size()) >= detail::kMinParallel)
   for (long i = 0; i < static_cast<long>(proj.size()); ++i) position[i] = proj[i].position;
   ParticleSet ps = emptyParticles(proj.size());
   ps.spacing = std::sqrt(totalArea / double(ps.size()));
   const detail::PointGrid grid(position, std::max(ps.spacing, 1e-300));
   const auto& order = grid.order();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(static_cast<long>(order.size()) >= detail::kMinParallel)
   for (long k = 0; k < static_cast<long>(order.size()); ++k) {
     const int i = order[k];
     ps.position[k] = proj[i].position;
