@@ -213,7 +213,7 @@ std::vector<Point> refineWithOpenSubdiv(Far::TopologyRefiner& refiner, const Ref
   return src;
 }
 
-RefinedMesh refineControl(const RefinedMesh& control, int levels) {
+RefinedMesh refineControl(const RefinedMesh& control, int levels, bool openSubdivOnly) {
   if (levels < 0) throw Error(Error::Kind::Usage, "", "Loop subdivision levels must be >= 0");
   if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "Loop subdivision: no non-degenerate faces");
   if (levels == 0) return control;
@@ -221,7 +221,7 @@ RefinedMesh refineControl(const RefinedMesh& control, int levels) {
     throw Error(Error::Kind::Usage, "", "Loop subdivision: " + std::to_string(levels) + " levels would exceed " +
                                             std::to_string(kMaxRefinedVertices) + " vertices");
   // The last level (3/4 of the work) by hand when only smooth masks apply there.
-  {
+  if (!openSubdivOnly) {
     std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
     const std::vector<Point> src = refineWithOpenSubdiv(*refiner, control, levels - 1, true);
     const Far::TopologyLevel& parent = refiner->GetLevel(levels - 1);
@@ -246,9 +246,11 @@ RefinedMesh refineControl(const RefinedMesh& control, int levels) {
 
 RefinedMesh loopRefine(const TriangleSoup& soup, int levels, double weldTolerance) {
   if (levels < 0) throw Error(Error::Kind::Usage, "", "Loop subdivision levels must be >= 0");
-  return refineControl(loopControlMesh(soup, weldTolerance), levels);
+  return refineControl(loopControlMesh(soup, weldTolerance), levels, false);
 }
 
-RefinedMesh detail::loopRefineControl(const RefinedMesh& control, int levels) { return refineControl(control, levels); }
+RefinedMesh detail::loopRefineControl(const RefinedMesh& control, int levels, bool openSubdivOnly) {
+  return refineControl(control, levels, openSubdivOnly);
+}
 
 }  // namespace hatch

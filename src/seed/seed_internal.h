@@ -9,8 +9,10 @@
 
 namespace hatch::detail {
 
-// loopRefine on an already prepared control mesh (loopControlMesh).
-RefinedMesh loopRefineControl(const RefinedMesh& control, int levels);
+// loopRefine on an already prepared control mesh (loopControlMesh). `openSubdivOnly`:
+// every level through OpenSubdiv's PrimvarRefiner, never the hand-built smooth last
+// level (the tests check that both give the same mesh, bit for bit).
+RefinedMesh loopRefineControl(const RefinedMesh& control, int levels, bool openSubdivOnly = false);
 
 // Weighted sample elimination, Yuksel 2015 ("Sample Elimination for Generating
 // Poisson Disk Sample Sets"): removes points of `points` (model units) until

@@ -75,7 +75,7 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   const double h = kernel.h(), norm = kernel.normalisation();
   drhoDt.resize(n);
   accel.resize(n);
-  ws.pairW.resize(nb.index.size());
+  ws.pairW.resize(nb.index.size() + pairs::kPairSlack, 0.0f);
   ws.sums.resize(4 * n);
   if (n == 0) return;
   scaleSources(s, h, c, rho0, ws);

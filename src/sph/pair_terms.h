@@ -28,6 +28,7 @@ namespace {
 
 constexpr int kLanes = 8;   // accumulator lanes (the same on every instruction set)
 constexpr int kChunk = 64;  // pairs gathered at a time, a multiple of kLanes
+static_assert(kPairSlack >= kLanes, "xsph reads up to one vector of padding past the last pair");
 constexpr float kFar = 1.0e4f;  // offset (in h) of a padding pair: far outside any support
 
 // Kernel polynomials in q = r / h (kernel.h has the double forms): W = norm poly(q),
@@ -102,9 +103,10 @@ void particleRates(const PairSources& s, long i, float* pairW, double out[4]) {
   out[0] = laneSum(accD); out[1] = laneSum(accX); out[2] = laneSum(accY); out[3] = laneSum(accZ);
 }
 
-// XSPH sum for particle i, dimensionless (see pair_terms_api.h).
+// XSPH sum for particle i, dimensionless (see pair_terms_api.h). The padding lanes read
+// the next pairs' W (pairW has kLanes floats of slack at its end) with zero mass.
 void particleXsph(const PairSources& s, long i, const float* pairW, double out[3]) {
-  alignas(64) float ux[kChunk], uy[kChunk], uz[kChunk], mj[kChunk], rj[kChunk], w[kChunk];
+  alignas(64) float ux[kChunk], uy[kChunk], uz[kChunk], mj[kChunk], rj[kChunk];
   alignas(64) float accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
   const float vx = s.vx[i], vy = s.vy[i], vz = s.vz[i], rho = s.rho[i];
   const long end = s.offset[i + 1];
@@ -112,13 +114,14 @@ void particleXsph(const PairSources& s, long i, const float* pairW, double out[3
     const int m = static_cast<int>(end - k0 < kChunk ? end - k0 : kChunk);
     const int padded = (m + kLanes - 1) / kLanes * kLanes;
     const int* idx = s.index + k0;
+    const float* w = pairW + k0;
     for (int t = 0; t < m; ++t) {  // gather
       const int j = idx[t];
       ux[t] = s.vx[j]; uy[t] = s.vy[j]; uz[t] = s.vz[j];
-      mj[t] = s.mass[j]; rj[t] = s.rho[j]; w[t] = pairW[k0 + t];
+      mj[t] = s.mass[j]; rj[t] = s.rho[j];
     }
     for (int t = m; t < padded; ++t) {  // padding: zero mass
-      ux[t] = uy[t] = uz[t] = mj[t] = w[t] = 0.0f;
+      ux[t] = uy[t] = uz[t] = mj[t] = 0.0f;
       rj[t] = 1.0f;
     }
     for (int t = 0; t < padded; ++t) {  // vectorised

@@ -5,7 +5,8 @@
 
 namespace hatch::pairs {
 
-inline constexpr int kM5 = 0, kLiu = 1;  // kernel polynomials (KernelType::M5, KernelType::Liu)
+inline constexpr int kM5 = 0, kLiu = 1;
+inline constexpr int kPairSlack = 8;  // floats past the pairs' W that xsph may read (one vector)  // kernel polynomials (KernelType::M5, KernelType::Liu)
 
 // Per-particle inputs, scaled so that every float is of order 1 (pair_terms.h):
 // x, y, z model coordinates (double), invH = 1 / h; vx, vy, vz = v / c; vol = m / (rho h^2);
@@ -23,7 +24,8 @@ struct PairLoops {
   // For i in [begin, end): out[4i] = sum_j vol_j G_ij (dv_ij . P_i x_ij) (the divergence of
   // eq. 3) and out[4i + 1..3] = sum_j mass_j (pr_i + pr_j) G_ij x_ij (eq. 5 before the
   // tangent-plane projection), with x_ij in h units, dv_ij in c units, G = poly'(q) / q;
-  // pairW[k] = poly(q) for the k-th listed pair. Pairs beyond the support add exact zeros.
+  // pairW[k] = poly(q) for the k-th listed pair (pairW holds kPairSlack more floats, which
+  // xsph reads as padding). Pairs beyond the support add exact zeros.
   void (*rates)(const PairSources& s, int kernel, long begin, long end, float* pairW, double* out);
   // For i in [begin, end): out[3i..3i+2] = sum_j mass_j pairW_ij (v_j - v_i) / (rho_i + rho_j)
   // (XSPH, velocities in c units).

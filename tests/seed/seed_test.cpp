@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "../../src/seed/seed_internal.h"  // module internals: loopRefineControl
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"
@@ -402,3 +403,30 @@ TEST(SeedTiming, DISABLED_RealModel) {
 }  // namespace
 }  // namespace hatch
 
+
+namespace hatch {
+namespace {
+
+// The smooth last Loop level built by hand (loop_refine.cpp) is OpenSubdiv's, bit for bit:
+// same vertex numbering, positions and triangles, on every closed model of the suite (where
+// it is used) and on the open and non-manifold ones (where OpenSubdiv does it all anyway).
+TEST(LoopRefine, HandBuiltLastLevelEqualsOpenSubdiv) {
+  int compared = 0;
+  for (const auto& m : test::meshSuite()) {
+    const RefinedMesh control = loopControlMesh(m.soup, 1e-6);
+    for (int levels = 1; levels <= 2; ++levels) {
+      if (loopVertexCount(control, levels) > 400000) continue;
+      const RefinedMesh fast = detail::loopRefineControl(control, levels);
+      const RefinedMesh osd = detail::loopRefineControl(control, levels, true);
+      ASSERT_EQ(fast.triangles, osd.triangles) << m.name << " levels " << levels;
+      ASSERT_EQ(fast.positions.size(), osd.positions.size()) << m.name;
+      for (size_t i = 0; i < fast.positions.size(); ++i)
+        ASSERT_EQ(fast.positions[i], osd.positions[i]) << m.name << " levels " << levels << " vertex " << i;
+      compared += 1;
+    }
+  }
+  EXPECT_GT(compared, 4);
+}
+
+}  // namespace
+}  // namespace hatch
