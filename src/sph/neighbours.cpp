@@ -1,8 +1,18 @@
 // Neighbour search: nanoflann kd-tree radius queries in Morton (Z-)order
 // (DEPENDENCIES.md, nanoflann: random query order is ~5x slower).
+//
+// One kd-tree query serves a group of consecutive points (Morton order keeps them
+// close): the ball of radius r + (the group's bounding radius) about the group's
+// centre holds every neighbour of every member. Its candidates, sorted by index once,
+// are narrowed the same way for each sub-group of a few consecutive points, and each
+// point then keeps the sub-group's candidates with d2 < r^2, d2 computed as
+// nanoflann's L2_Simple metric does (sum of squared coordinate differences, x then y
+// then z): the lists are exactly those of one radius query per point.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <memory>
 #include <numeric>
 
 #include <nanoflann.hpp>
@@ -15,7 +25,6 @@ namespace hatch {
 
 namespace {
 
-
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
                                                    std::uint32_t>;
 
@@ -25,21 +34,173 @@ using SearchParameters = nanoflann::SearchParameters;
 using SearchParameters = nanoflann::SearchParams;
 #endif
 
+constexpr long kBlock = 256;           // points per parallel task: fixed, so nothing depends on the thread count
+// Measured at 20k-100k points, ~50 neighbours each (bench neighbours/N):
+constexpr long kGroupMax = 128;        // points per kd-tree query at most
+constexpr double kGroupReach = 2.0;    // a group's bounding box half-diagonal stays under kGroupReach * r
+constexpr long kSubgroupMax = 8;       // points sharing one narrowed candidate list at most
+constexpr double kSubgroupReach = 0.5; // the same bound for a sub-group
+constexpr int kLeafSize = 96;          // kd-tree leaf size (the queries are few and large)
+
 // Result set keeping only the indices (no distance pairs, no sorting).
 struct IndexResultSet {
   double radius2;
-  std::vector<int>& out;
+  std::vector<std::uint32_t>& out;
   size_t size() const { return out.size(); }
   bool full() const { return true; }
   bool addPoint(double d2, std::uint32_t index) {
-    if (d2 < radius2) out.push_back(static_cast<int>(index));
+    if (d2 < radius2) out.push_back(index);
     return true;
   }
   double worstDist() const { return radius2; }
   void init() { out.clear(); }
 };
 
-constexpr long kBlock = 1024;  // query block: fixed, so the assembly does not depend on threads
+// Candidates in increasing index order, with their coordinates side by side; the
+// arrays only grow (no zero-filling from group to group); the first `size` are in use.
+struct Candidates {
+  std::vector<std::uint32_t> index;
+  std::vector<double> x, y, z, d2;
+  size_t size = 0;
+  void reserve(size_t m) {
+    if (index.size() >= m) return;
+    index.resize(m);
+    x.resize(m);
+    y.resize(m);
+    z.resize(m);
+    d2.resize(m);
+  }
+};
+
+// Per-block workspace and output (the neighbours of the block's points, concatenated).
+struct BlockWork {
+  std::vector<std::uint32_t> found;  // the kd-tree query's answer
+  Candidates group, sub;             // the group's candidates, and those of the sub-group in hand
+  std::unique_ptr<int[]> out;  // uninitialised: written before read, no zero-filling
+  size_t used = 0, capacity = 0;
+  int* room(size_t m) {  // room for m more entries at out[used]
+    if (used + m > capacity) {
+      capacity = std::max(2 * capacity, used + m);
+      std::unique_ptr<int[]> grown(new int[capacity]);
+      std::copy_n(out.get(), used, grown.get());
+      out = std::move(grown);
+    }
+    return out.get() + used;
+  }
+};
+
+// The end of the group starting at `begin`: consecutive points while the group's
+// bounding box half-diagonal stays under `reach`, at most `most`, within [begin, end).
+long groupEnd(const std::vector<Vec3>& p, long begin, long end, long most, double reach) {
+  Vec3 lo = p[begin], hi = p[begin];
+  long k = begin + 1;
+  for (; k < end && k - begin < most; ++k) {
+    const Vec3 l = lo.cwiseMin(p[k]), h = hi.cwiseMax(p[k]);
+    if (!(0.25 * (h - l).squaredNorm() <= reach * reach)) break;
+    lo = l;
+    hi = h;
+  }
+  return k;
+}
+
+// The centre of p[begin, end)'s bounding box and r + the group's bounding radius
+// about it, with a margin for rounding: the ball holds every neighbour of every member.
+double groupBall(const std::vector<Vec3>& p, long begin, long end, double r, Vec3& centre) {
+  Vec3 lo = p[begin], hi = p[begin];
+  for (long k = begin + 1; k < end; ++k) { lo = lo.cwiseMin(p[k]); hi = hi.cwiseMax(p[k]); }
+  centre = 0.5 * (lo + hi);
+  double bound2 = 0.0;
+  for (long k = begin; k < end; ++k) bound2 = std::max(bound2, (p[k] - centre).squaredNorm());
+  return (r + std::sqrt(bound2)) * (1.0 + 1e-9) + 1e-300;
+}
+
+// c holds the points `index[0, m)` of p (with their coordinates).
+void fillCandidates(const std::vector<Vec3>& p, const std::uint32_t* index, size_t m, Candidates& c) {
+  c.reserve(m);
+  c.size = m;
+  for (size_t k = 0; k < m; ++k) {
+    const Vec3& q = p[index[k]];
+    c.index[k] = index[k];
+    c.x[k] = q.x();
+    c.y[k] = q.y();
+    c.z[k] = q.z();
+  }
+}
+
+// All points within r of some member of p[begin, end): one nanoflann ball query, sorted.
+void queryGroup(const KdTree& tree, const std::vector<Vec3>& p, long begin, long end, double r, BlockWork& w) {
+  Vec3 centre;
+  const double reach = groupBall(p, begin, end, r, centre);
+  IndexResultSet result{reach * reach, w.found};  // nanoflann: the radius is squared
+  result.init();
+  tree.findNeighbors(result, centre.data(), SearchParameters(32, 0.0f, false));
+  std::sort(w.found.begin(), w.found.end());
+  fillCandidates(p, w.found.data(), w.found.size(), w.group);
+}
+
+// The candidates [from, to) with d2 < r2, in order: their indices to dst (room for
+// to - from), returns how many. d2 is nanoflann's L2_Simple distance to q (x, then y,
+// then z: the same bits as its queries; the build does not contract to FMA).
+template <class Out>
+long selectWithin(Candidates& c, size_t from, size_t to, const Vec3& q, double r2, Out* dst) {
+  const double qx = q.x(), qy = q.y(), qz = q.z();
+  const double *__restrict x = c.x.data(), *__restrict y = c.y.data(), *__restrict z = c.z.data();
+  const std::uint32_t* __restrict index = c.index.data();
+  double* __restrict d2 = c.d2.data();
+  for (size_t k = from; k < to; ++k) {  // vectorised
+    const double dx = qx - x[k], dy = qy - y[k], dz = qz - z[k];
+    d2[k] = dx * dx + dy * dy + dz * dz;
+  }
+  long count = 0;
+  for (size_t k = from; k < to; ++k) {  // branch-free compaction
+    dst[count] = static_cast<Out>(index[k]);
+    count += d2[k] < r2;
+  }
+  return count;
+}
+
+// The group's candidates within the ball of the sub-group p[begin, end), into w.sub.
+void narrowToSubgroup(const std::vector<Vec3>& p, long begin, long end, double r, BlockWork& w) {
+  Vec3 centre;
+  const double reach = groupBall(p, begin, end, r, centre);
+  w.found.resize(w.group.size);
+  const long m = selectWithin(w.group, 0, w.group.size, centre, reach * reach, w.found.data());
+  fillCandidates(p, w.found.data(), m, w.sub);
+}
+
+// The neighbours of point i among w.sub (itself skipped), appended to w.out; how many.
+long appendNeighbours(const Vec3& pi, long i, double r2, BlockWork& w) {
+  Candidates& c = w.sub;
+  const std::uint32_t self = static_cast<std::uint32_t>(i);
+  const size_t at = std::lower_bound(c.index.begin(), c.index.begin() + c.size, self) - c.index.begin();
+  const size_t after = at + (at < c.size && c.index[at] == self);
+  int* dst = w.room(c.size);
+  const long before = selectWithin(c, 0, at, pi, r2, dst);
+  const long count = before + selectWithin(c, after, c.size, pi, r2, dst + before);
+  w.used += count;
+  return count;
+}
+
+// The neighbours of the points of block b: a kd-tree query per group, the group's
+// candidates narrowed per sub-group, then the exact test per point; counts into offset[i + 1].
+void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double radius, std::vector<long>& offset,
+                 BlockWork& w) {
+  const long n = static_cast<long>(p.size());
+  const long begin = b * kBlock, end = std::min(n, begin + kBlock);
+  const double r = std::abs(radius), r2 = radius * radius;
+  w.room(static_cast<size_t>(end - begin) * 64);
+  for (long g = begin; g < end;) {
+    const long ge = groupEnd(p, g, end, kGroupMax, kGroupReach * r);
+    queryGroup(tree, p, g, ge, r, w);
+    for (long s = g; s < ge;) {
+      const long se = groupEnd(p, s, ge, kSubgroupMax, kSubgroupReach * r);
+      narrowToSubgroup(p, s, se, r, w);
+      for (long i = s; i < se; ++i) offset[i + 1] = appendNeighbours(p[i], i, r2, w);
+      s = se;
+    }
+    g = ge;
+  }
+}
 
 }  // namespace
 
@@ -69,34 +230,18 @@ NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius) {
   list.offset.assign(n + 1, 0);
   if (n == 0) return list;
   PointCloud cloud{points};
-  KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));  // builds in the constructor
-  const SearchParameters params(32, 0.0f, false);
+  const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));  // builds in the constructor
 
-  // Query block by block; each block owns its buffer.
+  // Query block by block; each block owns its workspace and output.
   const long blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<int>> blockIndex(blocks);
-#pragma omp parallel for schedule(dynamic, 4)
-  for (long b = 0; b < blocks; ++b) {
-    std::vector<int> found;
-    std::vector<int>& out = blockIndex[b];
-    for (long i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-      IndexResultSet result{radius * radius, found};  // nanoflann: the radius is squared
-      result.init();
-      tree.findNeighbors(result, points[i].data(), params);
-      std::sort(found.begin(), found.end());
-      long count = 0;
-      for (int j : found)
-        if (j != i) { out.push_back(j); ++count; }
-      list.offset[i + 1] = count;
-    }
-  }
+  std::vector<BlockWork> work(blocks);
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long b = 0; b < blocks; ++b) searchBlock(tree, points, b, radius, list.offset, work[b]);
 
   // Assemble the compressed lists (prefix sum, then copy block by block).
   for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  list.index.resize(list.offset[n]);
-#pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b)
-    std::copy(blockIndex[b].begin(), blockIndex[b].end(), list.index.begin() + list.offset[b * kBlock]);
+  list.index.reserve(list.offset[n]);
+  for (const BlockWork& w : work) list.index.insert(list.index.end(), w.out.get(), w.out.get() + w.used);
   return list;
 }
 
