@@ -1,7 +1,7 @@
 // SurfaceTracker: per-point candidate triangle lists for repeated closest-point queries.
 //
 // Exactness: a list built at anchor a, where the surface is at distance d0, holds every
-// triangle within r >= d0 of a (r = d0 + 2 reach, or less when capped). For a query p
+// triangle within r >= d0 of a (r >= d0 + 2 reach, or less when capped). For a query p
 // with |p - a| <= delta = (r - d0) / 2, the closest triangle T* of p satisfies
 // dist(a, T*) <= dist(p, T*) + delta <= dist(p, T_a) + delta <= d0 + 2 delta = r,
 // where T_a is a's closest triangle, so T* is in the list; the lexicographic minimum of
@@ -32,6 +32,7 @@ SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_
       anchor_(points, Vec3::Zero()),
       valid2_(points, -1.0),
       triangles_(points * kCapacity, -1),
+      distance_(points * kCapacity, 0.0),
       count_(points, 0),
       backoff_(points, 0),
       builds_(points, 0) {
@@ -40,20 +41,31 @@ SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_
 
 SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
   const int* list = triangles_.data() + i * kCapacity;
-  if (count_[i] > 0 && (p - anchor_[i]).squaredNorm() <= valid2_[i]) return surface_.closestAmong(p, list, count_[i]);
-  const SurfacePoint hit = surface_.closest(p, count_[i] > 0 ? list[0] : hint);
-  if (backoff_[i] > 0) {
-    --backoff_[i];
-  } else if (hit.triangle >= 0) {
-    rebuild(i, p, hit);
+  if (count_[i] > 0) {
+    const double moved2 = (p - anchor_[i]).squaredNorm();
+    if (moved2 <= valid2_[i]) {
+      // dist(p, T) >= dist(anchor, T) - |p - anchor|: far list entries need no measuring.
+      double lower[kCapacity];
+      const double moved = std::sqrt(moved2), slack = kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
+      for (int k = 0; k < count_[i]; ++k) lower[k] = distance_[i * kCapacity + k] - moved - slack;
+      return surface_.closestAmong(p, list, count_[i], lower);
+    }
+    hint = list[0];  // last time's nearest triangle
   }
-  return hit;
+  if (backoff_[i] > 0 || hint < 0 || static_cast<size_t>(hint) >= surface_.size()) {
+    if (backoff_[i] > 0) --backoff_[i];
+    count_[i] = 0;
+    return surface_.closest(p, hint);
+  }
+  return rebuild(i, p, hint);
 }
 
-void SurfaceTracker::rebuild(size_t i, const Vec3& p, const SurfacePoint& hit) {
+// A new list at p: the triangles within d_hint + 2 reach, where d_hint (the hint
+// triangle's distance) bounds the surface's distance d0 from above, so the list holds
+// every triangle within d0 + 2 reach, the closest one first.
+SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
   thread_local std::vector<std::pair<double, int>> found;
-  const double d0 = hit.distance;
-  double r = d0 + 2.0 * reach_;
+  double r = surface_.closestAmong(p, &hint, 1).distance + 2.0 * reach_;
   surface_.near(p, r, found);
   size_t k = found.size();
   if (k > static_cast<size_t>(kCapacity)) {
@@ -61,20 +73,25 @@ void SurfaceTracker::rebuild(size_t i, const Vec3& p, const SurfacePoint& hit) {
     // exactly the triangles within r = the last kept distance.
     k = kCapacity;
     while (k > 0 && !(found[k - 1].first < found[k].first)) --k;
-    r = k > 0 ? found[k - 1].first : d0;
+    r = k > 0 ? found[k - 1].first : 0.0;
   }
-  const double delta = 0.5 * (r - d0) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
   builds_[i] += 1;
+  int* list = triangles_.data() + i * kCapacity;
+  for (size_t m = 0; m < k; ++m) {
+    list[m] = found[m].second;
+    distance_[i * kCapacity + m] = found[m].first;
+  }
+  const double d0 = k > 0 ? found[0].first : 0.0;
+  const double delta = 0.5 * (r - d0) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
   if (k == 0 || !(delta >= kMinUsefulReach * reach_)) {
     count_[i] = 0;  // too many triangles close by: the BVH is cheaper here for a while
     backoff_[i] = kBackoff;
-    return;
+    return k > 0 ? surface_.closestAmong(p, list, static_cast<int>(k)) : surface_.closest(p, hint);
   }
-  int* list = triangles_.data() + i * kCapacity;
-  for (size_t m = 0; m < k; ++m) list[m] = found[m].second;
   count_[i] = static_cast<std::uint8_t>(k);
   anchor_[i] = p;
   valid2_[i] = delta * delta;
+  return surface_.closestAmong(p, list, static_cast<int>(k));
 }
 
 long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }

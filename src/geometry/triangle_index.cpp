@@ -75,7 +75,6 @@ struct TriangleIndex::Impl {
   std::vector<std::array<Vec3, 3>> leafTris;  // corners in leaf order
   std::vector<int> leafIds;                   // input triangle index in leaf order
   std::vector<Vec3> leafPlane;  // unit normal per leaf triangle, zero where too thin to prune with
-  std::vector<Vec3> normals;    // normal(t) per input triangle, computed once
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
   void build(std::vector<BuildItem>& items);
@@ -87,7 +86,7 @@ struct TriangleIndex::Impl {
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count) const;
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const;
 };
 
 namespace {
@@ -317,9 +316,11 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
   std::sort(out.begin(), out.end());
 }
 
-SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count) const {
+SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const {
   Closest c(p, sceneScale);
   for (int k = 0; k < count; ++k) {
+    // Every later triangle is at least lower[k] - slack away: none can be as close as the best.
+    if (lower && lower[k] - c.slack > std::sqrt(c.bestD2) + c.slack) break;
     const int t = ids[k];
     if (k > 0 && c.prunedByPlane(planes[t], corners[3 * t])) continue;
     c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
@@ -345,11 +346,11 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
     all.grow(b);
   }
-  impl_->normals.resize(n);
+  normals_.resize(n);
   impl_->planes.resize(n);
   for (size_t t = 0; t < n; ++t) {
     const Vec3 *c = &impl_->corners[3 * t];
-    impl_->normals[t] = triangleNormal(c[0], c[1], c[2]);
+    normals_[t] = triangleNormal(c[0], c[1], c[2]);
     impl_->planes[t] = pruningNormal(c[0], c[1], c[2]);
   }
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
@@ -365,13 +366,8 @@ SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl
 void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
   impl_->near(p, radius, out);
 }
-SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count) const {
-  return impl_->closestAmong(p, ids, count);
-}
-
-Vec3 TriangleIndex::normal(int t) const {
-  if (t < 0 || static_cast<size_t>(t) >= size()) return Vec3::Zero();
-  return impl_->normals[t];
+SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const {
+  return impl_->closestAmong(p, ids, count, lower);
 }
 
 size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }

@@ -25,7 +25,7 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 
 namespace {
 
-constexpr long kBlock = 256;  // particles per call of the pair loops
+constexpr long kBlock = 128;  // particles per call of the pair loops 
 
 // Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these).
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {

@@ -68,7 +68,7 @@ void particleRates(const PairSources& s, long i, float* pairW, double out[4]) {
     const int m = static_cast<int>(end - k0 < kChunk ? end - k0 : kChunk);
     const int padded = (m + kLanes - 1) / kLanes * kLanes;
     const int* idx = s.index + k0;
-    for (int t = 0; t < m; ++t) {  // gather
+    for (int t = 0; t < m; ++t) {  // gather (AVX2's gather instructions measured no faster)
       const int j = idx[t];
       xj[t] = s.x[j]; yj[t] = s.y[j]; zj[t] = s.z[j];
       vxj[t] = s.vx[j]; vyj[t] = s.vy[j]; vzj[t] = s.vz[j];

@@ -47,15 +47,20 @@ class TriangleIndex {
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
   // closest(p) over the listed triangles only (ids[0] measured first, the others pruned
   // by plane distance): bit for bit closest(p) whenever the list holds its triangle.
-  // An empty list returns triangle -1.
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count) const;
-  // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate).
-  Vec3 normal(int t) const;
+  // An empty list returns triangle -1. With `lower` (ascending), lower[k] - slack bounds the
+  // distance from p to ids[k] from below, and the list is cut where that exceeds the best.
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* lower = nullptr) const;
+  // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
+  // or t out of range).
+  Vec3 normal(int t) const {
+    return t >= 0 && static_cast<size_t>(t) < normals_.size() ? normals_[t] : Vec3::Zero();
+  }
   size_t size() const;  // number of triangles (degenerate ones included)
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  std::vector<Vec3> normals_;  // normal(t), computed once (inline: the solver asks per particle per step)
 };
 
 }  // namespace hatch
