@@ -114,6 +114,8 @@ void forces(benchmark::State& state) {
     benchmark::DoNotOptimize(s.velocity.data());
   }
   state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(nb.index.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["blocks"] = static_cast<double>(nb.block.size()) / s.size();  // per particle (8 lanes each)
+  state.counters["nbrs"] = static_cast<double>(nb.index.size()) / s.size();
 }
 
 #ifdef HATCH_BENCH_HAVE_SEED

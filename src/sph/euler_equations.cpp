@@ -25,12 +25,17 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 
 namespace {
 
-constexpr long kBlock = 128;  // particles per call of the pair loops 
+constexpr long kBlock = 128;  // particles per call of the pair loops
+static_assert(kPairBlock == pairs::kBlockWidth, "one block width for the lists and the pair loops");
 
-// Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these).
+long paddedSize(long n) { return (n + kPairBlock - 1) / kPairBlock * kPairBlock; }
+
+// Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these);
+// the padding is at rest with rho = rho0.
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
-  const long n = static_cast<long>(s.size());
-  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz, &ws.rho}) a->resize(n);
+  const long n = static_cast<long>(s.size()), padded = paddedSize(n);
+  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(padded, 0.0f);
+  ws.rho.assign(padded, 1.0f);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     ws.vx[i] = static_cast<float>(s.velocity[i].x() / c);
@@ -40,11 +45,14 @@ void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& 
   }
 }
 
-// Everything the pair loops read, scaled as pair_terms_api.h says.
+// Everything the pair loops read, scaled as pair_terms_api.h says; the padding is massless
+// and sits on particle 0.
 void scaleSources(const FluidState& s, double h, double c, double rho0, PairWorkspace& ws) {
-  const long n = static_cast<long>(s.size());
-  for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->resize(n);
-  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->resize(n);
+  const long n = static_cast<long>(s.size()), padded = paddedSize(n);
+  ws.x.assign(padded, s.position[0].x());
+  ws.y.assign(padded, s.position[0].y());
+  ws.z.assign(padded, s.position[0].z());
+  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(padded, 0.0f);
   scaleVelocities(s, c, rho0, ws);
   const double invH2 = 1.0 / (h * h), c2 = c * c;
 #pragma omp parallel for schedule(static)
@@ -61,10 +69,12 @@ void scaleSources(const FluidState& s, double h, double c, double rho0, PairWork
 }
 
 pairs::PairSources view(const PairWorkspace& ws, const NeighbourList& nb, double h) {
-  return {ws.x.data(),  ws.y.data(),    ws.z.data(),  1.0 / h,       ws.vx.data(), ws.vy.data(),
+  return {ws.x.data(),  ws.y.data(),    ws.z.data(),    1.0 / h,      ws.vx.data(),  ws.vy.data(),
           ws.vz.data(), ws.vol.data(),  ws.mass.data(), ws.pr.data(), ws.rho.data(), ws.nx.data(),
-          ws.ny.data(), ws.nz.data(),   nb.offset.data(), nb.index.data()};
+          ws.ny.data(), ws.nz.data(),   nb.blockOffset.data(), nb.block.data()};
 }
+
+int kernelCode(const Kernel& kernel) { return kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu; }
 
 }  // namespace
 
@@ -75,17 +85,14 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   const double h = kernel.h(), norm = kernel.normalisation();
   drhoDt.resize(n);
   accel.resize(n);
-  ws.pairW.resize(nb.index.size() + pairs::kPairSlack, 0.0f);
   ws.sums.resize(4 * n);
   if (n == 0) return;
   scaleSources(s, h, c, rho0, ws);
   const pairs::PairSources src = view(ws, nb, h);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
-  const int type = kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu;
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b)
-    loops.rates(src, type, b * kBlock, std::min(n, (b + 1) * kBlock), ws.pairW.data(), ws.sums.data());
+  for (long b = 0; b < blocks; ++b) loops.rates(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
   const double divScale = c * norm * h, pressureScale = h * c * c * norm;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -103,13 +110,14 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
                     PairWorkspace& ws, const pairs::PairLoops* copy) {
   const long n = static_cast<long>(s.size());
   if (eps == 0.0 || n == 0) return;
+  ws.sums.resize(4 * n);
   const double h = kernel.h();
   scaleVelocities(s, c, rho0, ws);
   const pairs::PairSources src = view(ws, nb, h);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b) loops.xsph(src, b * kBlock, std::min(n, (b + 1) * kBlock), ws.pairW.data(), ws.sums.data());
+  for (long b = 0; b < blocks; ++b) loops.xsph(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
   // v_i += eps sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) W_ij (Monaghan 1989; the paper's form is eps = 0.5).
   const double scale = eps * 2.0 * h * h * kernel.normalisation() * c;
 #pragma omp parallel for schedule(static)

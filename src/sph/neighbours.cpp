@@ -223,11 +223,44 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
   return order;
 }
 
+namespace {
+
+// The distinct blocks j / kPairBlock of every particle's (ascending) list.
+void listBlocks(NeighbourList& list) {
+  const long n = static_cast<long>(list.size());
+  std::vector<long> count(n + 1, 0);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    long c = 0;
+    for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
+      const long b = list.index[k] / kPairBlock;
+      c += b != last;
+      last = b;
+    }
+    count[i + 1] = c;
+  }
+  for (long i = 0; i < n; ++i) count[i + 1] += count[i];
+  list.block.resize(count[n]);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    long out = count[i];
+    for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
+      const long b = list.index[k] / kPairBlock;
+      if (b != last) list.block[out++] = static_cast<int>(b);
+      last = b;
+    }
+  }
+  list.blockOffset = std::move(count);
+}
+
+}  // namespace
+
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius) {
   const long n = static_cast<long>(points.size());
   NeighbourList list;
   list.radius = radius;
   list.offset.assign(n + 1, 0);
+  list.blockOffset.assign(n + 1, 0);
   if (n == 0) return list;
   PointCloud cloud{points};
   const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));  // builds in the constructor
@@ -242,6 +275,7 @@ NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius) {
   for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
   list.index.reserve(list.offset[n]);
   for (const BlockWork& w : work) list.index.insert(list.index.end(), w.out.get(), w.out.get() + w.used);
+  listBlocks(list);
   return list;
 }
 

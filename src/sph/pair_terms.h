@@ -6,9 +6,10 @@
 // inline code whose out-of-line copy could be taken from the wrong instruction set).
 //
 // Same results on every instruction set and thread count, bit for bit: per-lane IEEE
-// operations only (no FMA contraction: the AVX2 copy is built without -mfma), each
-// particle's list cut in chunks padded to whole vectors with pairs that contribute
-// exact zeros, and sums accumulated in kLanes fixed lanes, reduced in a fixed order.
+// operations only (no FMA contraction: the AVX2 copy is built without -mfma), pairs
+// taken by whole blocks of kLanes consecutive particles (the lane of a pair is j's place
+// in its block, so the sums do not depend on the list's skin either), sums accumulated
+// in those lanes and reduced in a fixed order.
 //
 // Scale-free single precision: offsets are in units of h, velocities in units of c,
 // masses and volumes in units of rho0 h^2 and h^2, pressures as rho0 p / (c^2 rho^2);
@@ -26,10 +27,7 @@ namespace hatch::pairs::HATCH_PAIR_ISA {
 
 namespace {
 
-constexpr int kLanes = 8;   // accumulator lanes (the same on every instruction set)
-constexpr int kChunk = 64;  // pairs gathered at a time, a multiple of kLanes
-static_assert(kPairSlack >= kLanes, "xsph reads up to one vector of padding past the last pair");
-constexpr float kFar = 1.0e4f;  // offset (in h) of a padding pair: far outside any support
+constexpr int kLanes = kBlockWidth;  // accumulator lanes = particles per block (the same on every instruction set)
 
 // Kernel polynomials in q = r / h (kernel.h has the double forms): W = norm poly(q),
 // dW/dr = norm / h poly'(q). G = poly'(q) / q, so that grad W = norm / h G (x_ij / h).
@@ -53,98 +51,82 @@ inline float laneSum(const float* a) {
   return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
 }
 
-// Eqs. (3) and (5) for particle i, dimensionless (see pair_terms_api.h). The gather is a
-// plain copy (no dependency between pairs); all arithmetic is in the vectorised loop.
+// Eqs. (3) and (5) for particle i, dimensionless (see pair_terms_api.h): every particle of
+// every block holding one of i's neighbours, in kLanes lanes (lane = position in the
+// block). The loads are contiguous; particles of those blocks beyond the support, i itself
+// and the padding add exact zeros (W = G = 0 beyond the support; x_ij = v_ij = 0 for i;
+// zero mass and volume for the padding).
 template <int T>
-void particleRates(const PairSources& s, long i, float* pairW, double out[4]) {
-  alignas(64) double xj[kChunk], yj[kChunk], zj[kChunk];
-  alignas(64) float vxj[kChunk], vyj[kChunk], vzj[kChunk], vol[kChunk], mj[kChunk], prj[kChunk], w[kChunk];
+void particleRates(const PairSources& s, long i, double out[4]) {
   alignas(64) float accD[kLanes] = {}, accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
   const double xi = s.x[i], yi = s.y[i], zi = s.z[i], invH = s.invH;
   const float ui = s.vx[i], vi = s.vy[i], wi = s.vz[i], pri = s.pr[i];
   const float nx = s.nx[i], ny = s.ny[i], nz = s.nz[i];
-  const long end = s.offset[i + 1];
-  for (long k0 = s.offset[i]; k0 < end; k0 += kChunk) {
-    const int m = static_cast<int>(end - k0 < kChunk ? end - k0 : kChunk);
-    const int padded = (m + kLanes - 1) / kLanes * kLanes;
-    const int* idx = s.index + k0;
-    for (int t = 0; t < m; ++t) {  // gather (AVX2's gather instructions measured no faster)
-      const int j = idx[t];
-      xj[t] = s.x[j]; yj[t] = s.y[j]; zj[t] = s.z[j];
-      vxj[t] = s.vx[j]; vyj[t] = s.vy[j]; vzj[t] = s.vz[j];
-      vol[t] = s.vol[j]; mj[t] = s.mass[j]; prj[t] = s.pr[j];
-    }
-    for (int t = m; t < padded; ++t) {  // padding: far away, zero mass: every term is an exact zero
-      xj[t] = xi + kFar / invH; yj[t] = yi; zj[t] = zi;
-      vxj[t] = vyj[t] = vzj[t] = vol[t] = mj[t] = prj[t] = 0.0f;
-    }
-    for (int t = 0; t < padded; ++t) {  // pair terms, vectorised
+  for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
+    const long j0 = static_cast<long>(s.block[k]) * kLanes;
+    const double *xj = s.x + j0, *yj = s.y + j0, *zj = s.z + j0;
+    const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *vol = s.vol + j0, *mj = s.mass + j0,
+                *prj = s.pr + j0;
+    for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
       // x_ij / h: the difference in double, then single precision.
-      const float dx = static_cast<float>((xi - xj[t]) * invH), dy = static_cast<float>((yi - yj[t]) * invH),
-                  dz = static_cast<float>((zi - zj[t]) * invH);
-      const float dvx = ui - vxj[t], dvy = vi - vyj[t], dvz = wi - vzj[t];
+      const float dx = static_cast<float>((xi - xj[l]) * invH), dy = static_cast<float>((yi - yj[l]) * invH),
+                  dz = static_cast<float>((zi - zj[l]) * invH);
+      const float dvx = ui - vxj[l], dvy = vi - vyj[l], dvz = wi - vzj[l];
       const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
-      float g;
-      kernelTerms<T>(q, w[t], g);
+      float w, g;
+      kernelTerms<T>(q, w, g);
       // (v_i - v_j) . P_i grad W: the tangent-plane projection P_i = I - n_i n_i^T (SPH-NOTES).
       const float dvDotX = dvx * dx + dvy * dy + dvz * dz;
       const float dvDotN = dvx * nx + dvy * ny + dvz * nz;
       const float xDotN = dx * nx + dy * ny + dz * nz;
-      vol[t] = vol[t] * g * (dvDotX - dvDotN * xDotN);
-      const float c = mj[t] * (pri + prj[t]) * g;  // the pressure sum is projected once, after the sum
-      vxj[t] = c * dx; vyj[t] = c * dy; vzj[t] = c * dz;
+      accD[l] += vol[l] * g * (dvDotX - dvDotN * xDotN);
+      const float c = mj[l] * (pri + prj[l]) * g;  // the pressure sum is projected once, after the sum
+      accX[l] += c * dx; accY[l] += c * dy; accZ[l] += c * dz;
     }
-    for (int b = 0; b < padded; b += kLanes)
-      for (int l = 0; l < kLanes; ++l) {
-        accD[l] += vol[b + l]; accX[l] += vxj[b + l]; accY[l] += vyj[b + l]; accZ[l] += vzj[b + l];
-      }
-    __builtin_memcpy(pairW + k0, w, sizeof(float) * m);
   }
   out[0] = laneSum(accD); out[1] = laneSum(accX); out[2] = laneSum(accY); out[3] = laneSum(accZ);
 }
 
-// XSPH sum for particle i, dimensionless (see pair_terms_api.h). The padding lanes read
-// the next pairs' W (pairW has kLanes floats of slack at its end) with zero mass.
-void particleXsph(const PairSources& s, long i, const float* pairW, double out[3]) {
-  alignas(64) float ux[kChunk], uy[kChunk], uz[kChunk], mj[kChunk], rj[kChunk];
+// XSPH sum for particle i, dimensionless (see pair_terms_api.h), over the same blocks;
+// W recomputed from the unchanged positions (the very same bits as in particleRates).
+template <int T>
+void particleXsph(const PairSources& s, long i, double out[3]) {
   alignas(64) float accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
+  const double xi = s.x[i], yi = s.y[i], zi = s.z[i], invH = s.invH;
   const float vx = s.vx[i], vy = s.vy[i], vz = s.vz[i], rho = s.rho[i];
-  const long end = s.offset[i + 1];
-  for (long k0 = s.offset[i]; k0 < end; k0 += kChunk) {
-    const int m = static_cast<int>(end - k0 < kChunk ? end - k0 : kChunk);
-    const int padded = (m + kLanes - 1) / kLanes * kLanes;
-    const int* idx = s.index + k0;
-    const float* w = pairW + k0;
-    for (int t = 0; t < m; ++t) {  // gather
-      const int j = idx[t];
-      ux[t] = s.vx[j]; uy[t] = s.vy[j]; uz[t] = s.vz[j];
-      mj[t] = s.mass[j]; rj[t] = s.rho[j];
+  for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
+    const long j0 = static_cast<long>(s.block[k]) * kLanes;
+    const double *xj = s.x + j0, *yj = s.y + j0, *zj = s.z + j0;
+    const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *mj = s.mass + j0, *rj = s.rho + j0;
+    for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
+      const float dx = static_cast<float>((xi - xj[l]) * invH), dy = static_cast<float>((yi - yj[l]) * invH),
+                  dz = static_cast<float>((zi - zj[l]) * invH);
+      const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
+      float w, g;
+      kernelTerms<T>(q, w, g);
+      const float c = mj[l] * w / (rho + rj[l]);
+      accX[l] += (vxj[l] - vx) * c; accY[l] += (vyj[l] - vy) * c; accZ[l] += (vzj[l] - vz) * c;
     }
-    for (int t = m; t < padded; ++t) {  // padding: zero mass
-      ux[t] = uy[t] = uz[t] = mj[t] = 0.0f;
-      rj[t] = 1.0f;
-    }
-    for (int t = 0; t < padded; ++t) {  // vectorised
-      const float c = mj[t] * w[t] / (rho + rj[t]);
-      ux[t] = (ux[t] - vx) * c; uy[t] = (uy[t] - vy) * c; uz[t] = (uz[t] - vz) * c;
-    }
-    for (int b = 0; b < padded; b += kLanes)
-      for (int l = 0; l < kLanes; ++l) { accX[l] += ux[b + l]; accY[l] += uy[b + l]; accZ[l] += uz[b + l]; }
   }
   out[0] = laneSum(accX); out[1] = laneSum(accY); out[2] = laneSum(accZ);
 }
 
-void rates(const PairSources& s, int kernel, long begin, long end, float* pairW, double* out) {
+void rates(const PairSources& s, int kernel, long begin, long end, double* out) {
   for (long i = begin; i < end; ++i) {
     if (kernel == kM5)
-      particleRates<kM5>(s, i, pairW, out + 4 * i);
+      particleRates<kM5>(s, i, out + 4 * i);
     else
-      particleRates<kLiu>(s, i, pairW, out + 4 * i);
+      particleRates<kLiu>(s, i, out + 4 * i);
   }
 }
 
-void xsph(const PairSources& s, long begin, long end, const float* pairW, double* out) {
-  for (long i = begin; i < end; ++i) particleXsph(s, i, pairW, out + 3 * i);
+void xsph(const PairSources& s, int kernel, long begin, long end, double* out) {
+  for (long i = begin; i < end; ++i) {
+    if (kernel == kM5)
+      particleXsph<kM5>(s, i, out + 3 * i);
+    else
+      particleXsph<kLiu>(s, i, out + 3 * i);
+  }
 }
 
 }  // namespace

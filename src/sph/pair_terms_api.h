@@ -5,31 +5,31 @@
 
 namespace hatch::pairs {
 
-inline constexpr int kM5 = 0, kLiu = 1;
-inline constexpr int kPairSlack = 8;  // floats past the pairs' W that xsph may read (one vector)  // kernel polynomials (KernelType::M5, KernelType::Liu)
+inline constexpr int kM5 = 0, kLiu = 1;  // kernel polynomials (KernelType::M5, KernelType::Liu)
+inline constexpr int kBlockWidth = 8;     // particles per block (NeighbourList's kPairBlock)
 
 // Per-particle inputs, scaled so that every float is of order 1 (pair_terms.h):
 // x, y, z model coordinates (double), invH = 1 / h; vx, vy, vz = v / c; vol = m / (rho h^2);
-// mass = m / (rho0 h^2); pr = rho0 p / (c^2 rho^2); rho = rho / rho0; n = n_T.
-// Neighbours of i: index[offset[i] .. offset[i + 1]).
+// mass = m / (rho0 h^2); pr = rho0 p / (c^2 rho^2); rho = rho / rho0; n = n_T; every array
+// padded to whole blocks of kBlockWidth with massless particles (vol = mass = pr = v = 0,
+// rho = 1, any finite position). The blocks holding i's neighbours:
+// block[blockOffset[i] .. blockOffset[i + 1]), ascending.
 struct PairSources {
   const double *x, *y, *z;
   double invH;
   const float *vx, *vy, *vz, *vol, *mass, *pr, *rho, *nx, *ny, *nz;
-  const long* offset;
-  const int* index;
+  const long* blockOffset;
+  const int* block;
 };
 
 struct PairLoops {
   // For i in [begin, end): out[4i] = sum_j vol_j G_ij (dv_ij . P_i x_ij) (the divergence of
   // eq. 3) and out[4i + 1..3] = sum_j mass_j (pr_i + pr_j) G_ij x_ij (eq. 5 before the
-  // tangent-plane projection), with x_ij in h units, dv_ij in c units, G = poly'(q) / q;
-  // pairW[k] = poly(q) for the k-th listed pair (pairW holds kPairSlack more floats, which
-  // xsph reads as padding). Pairs beyond the support add exact zeros.
-  void (*rates)(const PairSources& s, int kernel, long begin, long end, float* pairW, double* out);
-  // For i in [begin, end): out[3i..3i+2] = sum_j mass_j pairW_ij (v_j - v_i) / (rho_i + rho_j)
-  // (XSPH, velocities in c units).
-  void (*xsph)(const PairSources& s, long begin, long end, const float* pairW, double* out);
+  // tangent-plane projection), with x_ij in h units, dv_ij in c units, G = poly'(q) / q.
+  void (*rates)(const PairSources& s, int kernel, long begin, long end, double* out);
+  // For i in [begin, end): out[3i..3i+2] = sum_j mass_j W_ij (v_j - v_i) / (rho_i + rho_j)
+  // (XSPH, velocities in c units, W = poly(q)).
+  void (*xsph)(const PairSources& s, int kernel, long begin, long end, double* out);
 };
 
 // The copy for this processor (AVX2 where the processor has it), chosen once.

@@ -16,9 +16,16 @@ namespace pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
+// The same pairs by aligned blocks of kPairBlock consecutive particles: particle i's
+// neighbours lie in blocks block[blockOffset[i] .. blockOffset[i + 1]) (block b holds
+// particles kPairBlock b .. kPairBlock b + kPairBlock - 1), each listed once, ascending.
+// The pair loops evaluate whole blocks with contiguous loads (pair_terms.h).
+inline constexpr int kPairBlock = 8;
 struct NeighbourList {
   std::vector<long> offset;  // size N + 1
   std::vector<int> index;
+  std::vector<long> blockOffset;  // size N + 1
+  std::vector<int> block;
   double radius = 0.0;       // search radius used, model units
   size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
@@ -28,7 +35,7 @@ struct NeighbourList {
 std::vector<int> mortonOrder(const std::vector<Vec3>& points);
 
 // All pairs closer than `radius` (model units) through a nanoflann kd-tree, queried
-// in index order (Morton order once the points are sorted).
+// in index order (Morton order once the points are sorted), and their blocks.
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius);
 
 // The fluid state the step functions read and write.
@@ -45,9 +52,8 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0);
 // Workspace of the pair loops (pair_terms.h): the particles scaled to single precision,
 // the kernel's poly(q) per listed pair, and the per-particle sums.
 struct PairWorkspace {
-  std::vector<double> x, y, z;
+  std::vector<double> x, y, z;  // padded to whole blocks with massless particles
   std::vector<float> vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
-  std::vector<float> pairW;  // poly(q) per listed pair, from eulerRates to XSPH
   std::vector<double> sums;
 };
 

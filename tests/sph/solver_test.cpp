@@ -250,18 +250,12 @@ TEST(SphSolver, NeighbourSkinGivesTheSameResultWithFewerRebuilds) {
   b.run();
   EXPECT_EQ(a.report().neighbourRebuilds, 40);
   EXPECT_LT(b.report().neighbourRebuilds, 10);
-  // Pairs beyond the support add exact zeros, but they move the other pairs to other lanes
-  // of the single-precision sums (pair_terms.h), and 40 steps of pressure waves amplify
-  // that rounding: the runs agree to ~1e-3 (a list missing pairs would differ by ~1e-1).
-  double v2 = 0, dv2 = 0, drho = 0;
+  // Pairs are taken by whole blocks of particles, a pair's lane is its place in the block
+  // (pair_terms.h), and pairs beyond the support add exact zeros: identical sums.
   for (size_t i = 0; i < in.size(); ++i) {
-    v2 += a.particles().velocity[i].squaredNorm();
-    dv2 += (a.particles().velocity[i] - b.particles().velocity[i]).squaredNorm();
-    drho = std::max(drho, std::abs(a.particles().density[i] - b.particles().density[i]));
+    ASSERT_EQ(a.particles().velocity[i], b.particles().velocity[i]) << i;
+    ASSERT_EQ(a.particles().density[i], b.particles().density[i]) << i;
   }
-  EXPECT_LT(std::sqrt(dv2 / v2), 1e-3);
-  EXPECT_LT(drho, 1e-3);
-  std::printf("[ info ] skin vs every-step lists: rms |dv| / rms |v| %.3g, max |drho| %.3g\n", std::sqrt(dv2 / v2), drho);
 }
 
 TEST(SphSolver, SphNormalPointsToTheConcaveSide) {
