@@ -45,10 +45,8 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
     const double moved2 = (p - anchor_[i]).squaredNorm();
     if (moved2 <= valid2_[i]) {
       // dist(p, T) >= dist(anchor, T) - |p - anchor|: far list entries need no measuring.
-      double lower[kCapacity];
-      const double moved = std::sqrt(moved2), slack = kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
-      for (int k = 0; k < count_[i]; ++k) lower[k] = distance_[i * kCapacity + k] - moved - slack;
-      return surface_.closestAmong(p, list, count_[i], lower);
+      const double moved = std::sqrt(moved2) + kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
+      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved);
     }
     hint = list[0];  // last time's nearest triangle
   }

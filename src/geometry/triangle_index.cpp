@@ -86,7 +86,7 @@ struct TriangleIndex::Impl {
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const;
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved) const;
 };
 
 namespace {
@@ -316,14 +316,17 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
   std::sort(out.begin(), out.end());
 }
 
-SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const {
+SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
+                                               double moved) const {
   Closest c(p, sceneScale);
+  double cut = std::numeric_limits<double>::infinity();  // from[k] beyond this: no closer triangle follows
   for (int k = 0; k < count; ++k) {
-    // Every later triangle is at least lower[k] - slack away: none can be as close as the best.
-    if (lower && lower[k] - c.slack > std::sqrt(c.bestD2) + c.slack) break;
+    if (from && from[k] > cut) break;
     const int t = ids[k];
     if (k > 0 && c.prunedByPlane(planes[t], corners[3 * t])) continue;
+    const int before = c.bestId;
     c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
+    if (c.bestId != before) cut = std::sqrt(c.bestD2) + moved + 2.0 * c.slack;
   }
   return c.answer();
 }
@@ -366,8 +369,9 @@ SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl
 void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
   impl_->near(p, radius, out);
 }
-SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* lower) const {
-  return impl_->closestAmong(p, ids, count, lower);
+SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
+                                         double moved) const {
+  return impl_->closestAmong(p, ids, count, from, moved);
 }
 
 size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }

@@ -54,7 +54,7 @@ void scaleSources(const FluidState& s, double h, double c, double rho0, PairWork
   ws.z.assign(padded, s.position[0].z());
   for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(padded, 0.0f);
   scaleVelocities(s, c, rho0, ws);
-  const double invH2 = 1.0 / (h * h), c2 = c * c;
+  const double invH = 1.0 / h, invH2 = invH * invH, c2 = c * c;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     ws.x[i] = s.position[i].x(); ws.y[i] = s.position[i].y(); ws.z[i] = s.position[i].z();
@@ -66,12 +66,27 @@ void scaleSources(const FluidState& s, double h, double c, double rho0, PairWork
     ws.ny[i] = static_cast<float>(s.normal[i].y());
     ws.nz[i] = static_cast<float>(s.normal[i].z());
   }
+  // Block origins (first particle) and block-relative positions in h units.
+  const long blocks = padded / kPairBlock;
+  for (std::vector<double>* a : {&ws.ox, &ws.oy, &ws.oz}) a->resize(blocks);
+  for (std::vector<float>* a : {&ws.px, &ws.py, &ws.pz}) a->resize(padded);
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < blocks; ++b) {
+    const long j0 = b * kPairBlock;
+    ws.ox[b] = ws.x[j0]; ws.oy[b] = ws.y[j0]; ws.oz[b] = ws.z[j0];
+    for (long j = j0; j < j0 + kPairBlock; ++j) {
+      ws.px[j] = static_cast<float>((ws.x[j] - ws.ox[b]) * invH);
+      ws.py[j] = static_cast<float>((ws.y[j] - ws.oy[b]) * invH);
+      ws.pz[j] = static_cast<float>((ws.z[j] - ws.oz[b]) * invH);
+    }
+  }
 }
 
 pairs::PairSources view(const PairWorkspace& ws, const NeighbourList& nb, double h) {
-  return {ws.x.data(),  ws.y.data(),    ws.z.data(),    1.0 / h,      ws.vx.data(),  ws.vy.data(),
-          ws.vz.data(), ws.vol.data(),  ws.mass.data(), ws.pr.data(), ws.rho.data(), ws.nx.data(),
-          ws.ny.data(), ws.nz.data(),   nb.blockOffset.data(), nb.block.data()};
+  return {ws.x.data(),  ws.y.data(),   ws.z.data(),    ws.ox.data(),   ws.oy.data(),  ws.oz.data(),
+          ws.px.data(), ws.py.data(),  ws.pz.data(),   1.0 / h,        ws.vx.data(),  ws.vy.data(),
+          ws.vz.data(), ws.vol.data(), ws.mass.data(), ws.pr.data(),   ws.rho.data(), ws.nx.data(),
+          ws.ny.data(), ws.nz.data(),  nb.blockOffset.data(), nb.block.data()};
 }
 
 int kernelCode(const Kernel& kernel) { return kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu; }

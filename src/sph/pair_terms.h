@@ -11,7 +11,9 @@
 // in its block, so the sums do not depend on the list's skin either), sums accumulated
 // in those lanes and reduced in a fixed order.
 //
-// Scale-free single precision: offsets are in units of h, velocities in units of c,
+// Scale-free single precision: positions are stored relative to their block's origin (its
+// first particle) in units of h, so an offset x_ij / h = (x_i - o_b) / h - (x_j - o_b) / h is
+// exact to ~1e-7 h whatever the model's size or the particle count; velocities in units of c,
 // masses and volumes in units of rho0 h^2 and h^2, pressures as rho0 p / (c^2 rho^2);
 // the dimensional factors are applied per particle, in double, by the caller
 // (euler_equations.cpp, xsph.cpp). Every single-precision quantity is then of order 1
@@ -63,14 +65,15 @@ void particleRates(const PairSources& s, long i, double out[4]) {
   const float ui = s.vx[i], vi = s.vy[i], wi = s.vz[i], pri = s.pr[i];
   const float nx = s.nx[i], ny = s.ny[i], nz = s.nz[i];
   for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
-    const long j0 = static_cast<long>(s.block[k]) * kLanes;
-    const double *xj = s.x + j0, *yj = s.y + j0, *zj = s.z + j0;
+    const long b = s.block[k], j0 = b * kLanes;
+    // x_i relative to the block's origin, in h units (double, then single precision).
+    const float ax = static_cast<float>((xi - s.ox[b]) * invH), ay = static_cast<float>((yi - s.oy[b]) * invH),
+                az = static_cast<float>((zi - s.oz[b]) * invH);
+    const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
     const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *vol = s.vol + j0, *mj = s.mass + j0,
                 *prj = s.pr + j0;
     for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
-      // x_ij / h: the difference in double, then single precision.
-      const float dx = static_cast<float>((xi - xj[l]) * invH), dy = static_cast<float>((yi - yj[l]) * invH),
-                  dz = static_cast<float>((zi - zj[l]) * invH);
+      const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];  // x_ij / h
       const float dvx = ui - vxj[l], dvy = vi - vyj[l], dvz = wi - vzj[l];
       const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
       float w, g;
@@ -95,12 +98,13 @@ void particleXsph(const PairSources& s, long i, double out[3]) {
   const double xi = s.x[i], yi = s.y[i], zi = s.z[i], invH = s.invH;
   const float vx = s.vx[i], vy = s.vy[i], vz = s.vz[i], rho = s.rho[i];
   for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
-    const long j0 = static_cast<long>(s.block[k]) * kLanes;
-    const double *xj = s.x + j0, *yj = s.y + j0, *zj = s.z + j0;
+    const long b = s.block[k], j0 = b * kLanes;
+    const float ax = static_cast<float>((xi - s.ox[b]) * invH), ay = static_cast<float>((yi - s.oy[b]) * invH),
+                az = static_cast<float>((zi - s.oz[b]) * invH);
+    const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
     const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *mj = s.mass + j0, *rj = s.rho + j0;
     for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
-      const float dx = static_cast<float>((xi - xj[l]) * invH), dy = static_cast<float>((yi - yj[l]) * invH),
-                  dz = static_cast<float>((zi - zj[l]) * invH);
+      const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];
       const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
       float w, g;
       kernelTerms<T>(q, w, g);

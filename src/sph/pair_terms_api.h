@@ -9,13 +9,16 @@ inline constexpr int kM5 = 0, kLiu = 1;  // kernel polynomials (KernelType::M5, 
 inline constexpr int kBlockWidth = 8;     // particles per block (NeighbourList's kPairBlock)
 
 // Per-particle inputs, scaled so that every float is of order 1 (pair_terms.h):
-// x, y, z model coordinates (double), invH = 1 / h; vx, vy, vz = v / c; vol = m / (rho h^2);
+// x, y, z model coordinates (double), invH = 1 / h; px, py, pz block-relative positions in h
+// units; vx, vy, vz = v / c; vol = m / (rho h^2);
 // mass = m / (rho0 h^2); pr = rho0 p / (c^2 rho^2); rho = rho / rho0; n = n_T; every array
 // padded to whole blocks of kBlockWidth with massless particles (vol = mass = pr = v = 0,
 // rho = 1, any finite position). The blocks holding i's neighbours:
 // block[blockOffset[i] .. blockOffset[i + 1]), ascending.
 struct PairSources {
-  const double *x, *y, *z;
+  const double *x, *y, *z;     // particle i's position
+  const double *ox, *oy, *oz;  // per block b: its origin o_b (its first particle's position)
+  const float *px, *py, *pz;   // (x_j - o_b) / h for j in block b
   double invH;
   const float *vx, *vy, *vz, *vol, *mass, *pr, *rho, *nx, *ny, *nz;
   const long* blockOffset;

@@ -53,7 +53,8 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0);
 // the kernel's poly(q) per listed pair, and the per-particle sums.
 struct PairWorkspace {
   std::vector<double> x, y, z;  // padded to whole blocks with massless particles
-  std::vector<float> vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
+  std::vector<double> ox, oy, oz;  // block origins
+  std::vector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
   std::vector<double> sums;
 };
 

@@ -47,9 +47,11 @@ class TriangleIndex {
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
   // closest(p) over the listed triangles only (ids[0] measured first, the others pruned
   // by plane distance): bit for bit closest(p) whenever the list holds its triangle.
-  // An empty list returns triangle -1. With `lower` (ascending), lower[k] - slack bounds the
-  // distance from p to ids[k] from below, and the list is cut where that exceeds the best.
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* lower = nullptr) const;
+  // An empty list returns triangle -1. With `from` (ascending), from[k] - moved bounds the
+  // distance from p to ids[k] from below (from[k]: its distance from a point q, moved >= |p - q|),
+  // and the list is cut where that exceeds the best distance (plus a rounding slack).
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from = nullptr,
+                            double moved = 0.0) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
   Vec3 normal(int t) const {
