@@ -58,7 +58,7 @@ void solve(benchmark::State& state) {
 void neighbourSearch(benchmark::State& state) {
   const Fixture f(state.range(0));
   std::vector<Vec3> points = f.particles.position;
-  const std::vector<int> order = mortonOrder(points);
+  const std::vector<int> order = hilbertOrder(points);
   for (long k = 0; k < static_cast<long>(order.size()); ++k) points[k] = f.particles.position[order[k]];
   const double radius = 2.5 * 1.3 * f.particles.spacing * 1.25;  // M5 support, default h and skin
   size_t pairs = 0;
@@ -87,7 +87,7 @@ void collision(benchmark::State& state) {
 void forces(benchmark::State& state) {
   const Fixture f(state.range(0));
   FluidState s;
-  const std::vector<int> order = mortonOrder(f.particles.position);
+  const std::vector<int> order = hilbertOrder(f.particles.position);
   for (int k : order) {
     s.position.push_back(f.particles.position[k]);
     s.normal.push_back(f.particles.normal[k]);

@@ -1,7 +1,7 @@
-// Neighbour search: nanoflann kd-tree radius queries in Morton (Z-)order
+// Neighbour search: nanoflann kd-tree radius queries in Hilbert-curve order
 // (DEPENDENCIES.md, nanoflann: random query order is ~5x slower).
 //
-// One kd-tree query serves a group of consecutive points (Morton order keeps them
+// One kd-tree query serves a group of consecutive points (the Hilbert order keeps them
 // close): the ball of radius r + (the group's bounding radius) about the group's
 // centre holds every neighbour of every member. Its candidates, sorted by index once,
 // are narrowed the same way for each sub-group of a few consecutive points, and each
@@ -204,7 +204,7 @@ void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double 
 
 }  // namespace
 
-std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
+std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
   const long n = static_cast<long>(points.size());
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -216,7 +216,7 @@ std::vector<int> mortonOrder(const std::vector<Vec3>& points) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec3 u = (points[i] - lo) / extent * 2097151.0;
-    code[i] = mortonKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
+    code[i] = hilbertKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
                         static_cast<std::uint64_t>(u.z()));
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return code[a] < code[b]; });

@@ -1,6 +1,6 @@
 #pragma once
 // Internal pieces of the SPH solver (not part of the public contract).
-// All arrays are indexed by the solver's internal particle order (Morton order of
+// All arrays are indexed by the solver's internal particle order (Hilbert-curve order of
 // the initial positions), one slot per particle; every parallel loop writes only
 // its own slot, so results do not depend on the thread count.
 
@@ -30,12 +30,12 @@ struct NeighbourList {
   size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
 
-// Permutation sorting the points along a Morton (Z-order) curve of their bounding
+// Permutation sorting the points along a Hilbert curve (geometry/morton.h) of their bounding
 // box; ties keep index order. order[k] = original index of the k-th point.
-std::vector<int> mortonOrder(const std::vector<Vec3>& points);
+std::vector<int> hilbertOrder(const std::vector<Vec3>& points);
 
 // All pairs closer than `radius` (model units) through a nanoflann kd-tree, queried
-// in index order (Morton order once the points are sorted), and their blocks.
+// in index order (curve order once the points are sorted), and their blocks.
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius);
 
 // The fluid state the step functions read and write.

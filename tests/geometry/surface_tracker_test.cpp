@@ -7,9 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <cstdlib>
 #include <random>
 
 #include "hatch/core/error.h"
+#include "hatch/geometry/morton.h"
 #include "support/mesh_suite.h"
 
 namespace hatch {
@@ -119,3 +123,19 @@ TEST(SurfaceTracker, EmptySurfaceAnswersNoTriangle) {
 
 }  // namespace
 }  // namespace hatch
+
+// The Hilbert key is a bijection of the cells, and consecutive keys are face-adjacent cells.
+TEST(HilbertKey, ConsecutiveKeysAreNeighbouringCells) {
+  constexpr int kSide = 16;
+  std::vector<std::pair<std::uint64_t, std::array<int, 3>>> cells;
+  for (int x = 0; x < kSide; ++x)
+    for (int y = 0; y < kSide; ++y)
+      for (int z = 0; z < kSide; ++z) cells.push_back({hatch::hilbertKey(x, y, z), {x, y, z}});
+  std::sort(cells.begin(), cells.end());
+  for (size_t k = 1; k < cells.size(); ++k) {
+    ASSERT_NE(cells[k].first, cells[k - 1].first) << "two cells share a key";
+    int d = 0;
+    for (int a = 0; a < 3; ++a) d += std::abs(cells[k].second[a] - cells[k - 1].second[a]);
+    ASSERT_EQ(d, 1) << "keys " << cells[k - 1].first << " and " << cells[k].first;
+  }
+}

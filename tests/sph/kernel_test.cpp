@@ -136,7 +136,7 @@ PairCase pairCase(KernelType type, double scale) {
   c.kernel = Kernel(type, 1.3 * p.spacing);
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  const std::vector<int> order = mortonOrder(p.position);
+  const std::vector<int> order = hilbertOrder(p.position);
   for (int k : order) {
     c.s.position.push_back(p.position[k]);
     c.s.normal.push_back(p.normal[k]);

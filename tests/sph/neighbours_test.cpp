@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include "../../src/sph/sph_internal.h"  // findNeighbours, mortonOrder (module internals)
+#include "../../src/sph/sph_internal.h"  // findNeighbours, hilbertOrder (module internals)
 #include "support/mesh_suite.h"
 
 using namespace hatch;
@@ -48,7 +48,7 @@ void expectSameLists(const NeighbourList& got, const NeighbourList& want, const 
 // The lists of findNeighbours on the points in Morton order and in the given order.
 void expectMatchesBruteForce(std::vector<Vec3> p, double radius, const std::string& what) {
   expectSameLists(findNeighbours(p, radius), bruteForce(p, radius), what + " (given order)");
-  const std::vector<int> order = mortonOrder(p);
+  const std::vector<int> order = hilbertOrder(p);
   std::vector<Vec3> sorted(p.size());
   for (size_t k = 0; k < p.size(); ++k) sorted[k] = p[order[k]];
   expectSameLists(findNeighbours(sorted, radius), bruteForce(sorted, radius), what + " (Morton order)");
@@ -157,7 +157,7 @@ TEST(FindNeighbours, MeshSuiteVertices) {
 
 TEST(FindNeighbours, SameListsForOneAndTwoThreads) {
   std::vector<Vec3> p = fibonacciSphere(20000, 1.0);
-  const std::vector<int> order = mortonOrder(p);
+  const std::vector<int> order = hilbertOrder(p);
   std::vector<Vec3> sorted(p.size());
   for (size_t k = 0; k < p.size(); ++k) sorted[k] = p[order[k]];
   const double radius = 4.0 * sphereSpacing(20000, 1.0);

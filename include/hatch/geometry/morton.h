@@ -1,7 +1,8 @@
 #pragma once
-// Morton (Z-order) keys of integer 3D cell coordinates, shared by the seeding's
-// point grid and the solver's query order (nanoflann is ~5x slower in random order,
-// DEPENDENCIES.md).
+// Space-filling-curve keys of integer 3D cell coordinates: Morton (Z-order) for the
+// seeding's point grid, Hilbert for the solver's particle order (nanoflann is ~5x slower
+// in random order, DEPENDENCIES.md; the pair loops take particles by blocks of
+// consecutive ones).
 
 #include <cstdint>
 
@@ -21,6 +22,33 @@ inline std::uint64_t spreadBits(std::uint64_t x) {
 // The Z-order key of cell (ix, iy, iz); only the low 21 bits of each coordinate count.
 inline std::uint64_t mortonKey(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) {
   return spreadBits(ix) | spreadBits(iy) << 1 | spreadBits(iz) << 2;
+}
+
+// The Hilbert-curve key of cell (ix, iy, iz) (21 bits each): consecutive keys are always
+// neighbouring cells, unlike Morton's jumps, so runs of consecutive points are more compact.
+// Skilling 2004, "Programming the Hilbert curve" (AxesToTranspose), then the transposed
+// bits interleaved, ix's the most significant of each triple.
+inline std::uint64_t hilbertKey(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) {
+  std::uint64_t x[3] = {ix & 0x1fffffULL, iy & 0x1fffffULL, iz & 0x1fffffULL};
+  constexpr std::uint64_t kTop = 1ULL << 20;
+  for (std::uint64_t q = kTop; q > 1; q >>= 1) {  // inverse undo
+    const std::uint64_t p = q - 1;
+    for (int i = 0; i < 3; ++i) {
+      if (x[i] & q) {
+        x[0] ^= p;  // invert
+      } else {
+        const std::uint64_t t = (x[0] ^ x[i]) & p;  // exchange
+        x[0] ^= t;
+        x[i] ^= t;
+      }
+    }
+  }
+  for (int i = 1; i < 3; ++i) x[i] ^= x[i - 1];  // Gray encode
+  std::uint64_t t = 0;
+  for (std::uint64_t q = kTop; q > 1; q >>= 1)
+    if (x[2] & q) t ^= q - 1;
+  for (std::uint64_t& c : x) c ^= t;
+  return spreadBits(x[2]) | spreadBits(x[1]) << 1 | spreadBits(x[0]) << 2;
 }
 
 }  // namespace hatch

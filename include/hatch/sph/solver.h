@@ -69,7 +69,7 @@ class SphSolver {
   // `params.steps` steps; calls `onStep(k)` after step k (1-based) if given.
   void run(const std::function<void(int)>& onStep = {});
 
-  // The current particles in the caller's order (the solver works in Morton order and
+  // The current particles in the caller's order (the solver works in Hilbert-curve order and
   // scatters back lazily: do not call concurrently with step()). velocity is v_tan.
   const ParticleSet& particles() const;
   SphReport report() const;
