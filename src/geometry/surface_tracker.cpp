@@ -35,7 +35,8 @@ SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_
       distance_(points * kCapacity, 0.0),
       count_(points, 0),
       backoff_(points, 0),
-      builds_(points, 0) {
+      builds_(points, 0),
+      answers_(points, 0) {
   if (!(reach > 0.0) || !std::isfinite(reach)) throw Error(Error::Kind::Usage, "", "SurfaceTracker: reach must be positive");
 }
 
@@ -46,6 +47,7 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
     if (moved2 <= valid2_[i]) {
       // dist(p, T) >= dist(anchor, T) - |p - anchor|: far list entries need no measuring.
       const double moved = std::sqrt(moved2) + kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
+      answers_[i] += 1;
       return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved);
     }
     hint = list[0];  // last time's nearest triangle
@@ -63,7 +65,9 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
 // every triangle within d0 + 2 reach, the closest one first.
 SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
   thread_local std::vector<std::pair<double, int>> found;
-  double r = surface_.closestAmong(p, &hint, 1).distance + 2.0 * reach_;
+  double bound = surface_.closestAmong(p, &hint, 1).distance;  // >= the surface's distance d0
+  if (bound > 2.0 * reach_) bound = surface_.closest(p, hint).distance;  // a far hint: ask the BVH for d0
+  double r = bound + 2.0 * reach_;
   surface_.near(p, r, found);
   size_t k = found.size();
   if (k > static_cast<size_t>(kCapacity)) {
@@ -93,5 +97,6 @@ SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
 }
 
 long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }
+long SurfaceTracker::listAnswers() const { return std::accumulate(answers_.begin(), answers_.end(), 0L); }
 
 }  // namespace hatch

@@ -8,12 +8,15 @@
 // Same results on every instruction set and thread count, bit for bit: per-lane IEEE
 // operations only (no FMA contraction: the AVX2 copy is built without -mfma), pairs
 // taken by whole blocks of kLanes consecutive particles (the lane of a pair is j's place
-// in its block, so the sums do not depend on the list's skin either), sums accumulated
-// in those lanes and reduced in a fixed order.
+// in its block, so the sums do not depend on the list's skin either, but for terms below
+// 1e-19 at the support's edge), sums accumulated in those lanes and reduced in a fixed order.
 //
 // Scale-free single precision: positions are stored relative to their block's origin (its
-// first particle) in units of h, so an offset x_ij / h = (x_i - o_b) / h - (x_j - o_b) / h is
-// exact to ~1e-7 h whatever the model's size or the particle count; velocities in units of c,
+// first particle) in units of h, so an offset x_ij / h = (x_i - o_b) / h - (x_j - o_b) / h has
+// a rounding error of ~6e-8 x (the block's span in h) h whatever the model's size: ~1e-7 h
+// in a compact block, more where the curve order jumps inside a block (a block spanning two
+// distant parts of a model; measured on a 1M-particle sphere: 2.5% of the blocks span more
+// than 10 h, the widest 308 h, an error of 2e-5 h there). Velocities in units of c,
 // masses and volumes in units of rho0 h^2 and h^2, pressures as rho0 p / (c^2 rho^2);
 // the dimensional factors are applied per particle, in double, by the caller
 // (euler_equations.cpp, xsph.cpp). Every single-precision quantity is then of order 1
@@ -57,7 +60,8 @@ inline float laneSum(const float* a) {
 // every block holding one of i's neighbours, in kLanes lanes (lane = position in the
 // block). The loads are contiguous; particles of those blocks beyond the support, i itself
 // and the padding add exact zeros (W = G = 0 beyond the support; x_ij = v_ij = 0 for i;
-// zero mass and volume for the padding).
+// zero mass and volume for the padding); a pair within float rounding of the support's
+// edge may add a term below 1e-19 instead.
 template <int T>
 void particleRates(const PairSources& s, long i, double out[4]) {
   alignas(64) float accD[kLanes] = {}, accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};

@@ -49,8 +49,8 @@ struct FluidState {
 // Eq. (4): p_i = c^2 (rho_i - rho0).
 void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
-// Workspace of the pair loops (pair_terms.h): the particles scaled to single precision,
-// the kernel's poly(q) per listed pair, and the per-particle sums.
+// Workspace of the pair loops (pair_terms.h): the particles scaled to single precision
+// (positions relative to their block's origin) and the per-particle sums.
 struct PairWorkspace {
   std::vector<double> x, y, z;  // padded to whole blocks with massless particles
   std::vector<double> ox, oy, oz;  // block origins
@@ -59,15 +59,14 @@ struct PairWorkspace {
 };
 
 // Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t
-// (c: the sound speed, velocities are scaled by it); leaves the pair kernel values in `ws`
-// for XSPH (same positions).
-// `loops`: a copy of the pair loops (tests); nullptr for the one fit for this processor.
+// (c: the sound speed, velocities are scaled by it); leaves the scaled positions in `ws`
+// for XSPH (same positions). `loops`: a copy of the pair loops (tests); nullptr for the one fit for this processor.
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity, double c,
                 double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
                 const pairs::PairLoops* loops = nullptr);
 
-// XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, from the pair
-// kernel values eulerRates left in `ws` (positions unchanged since).
+// XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, on the positions
+// eulerRates left in `ws` (unchanged since) and the updated velocities and densities.
 void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
                     PairWorkspace& ws, const pairs::PairLoops* loops = nullptr);
 

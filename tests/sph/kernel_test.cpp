@@ -128,8 +128,14 @@ struct PairCase {
   Kernel kernel{KernelType::M5, 1.0};
 };
 
-PairCase pairCase(KernelType type, double scale) {
-  const TriangleSoup sphere = test::icosphere(4, scale, Vec3(3 * scale, -2 * scale, scale));
+PairCase pairCase(KernelType type, double scale, double apart = 0.0) {
+  TriangleSoup sphere = test::icosphere(4, scale, Vec3(3 * scale, -2 * scale, scale));
+  if (apart > 0.0) {  // a second sphere `apart` radii away: the curve order jumps between them
+    const TriangleSoup other = test::icosphere(4, scale, Vec3((3 + apart) * scale, -2 * scale, scale));
+    const int base = static_cast<int>(sphere.positions.size());
+    sphere.positions.insert(sphere.positions.end(), other.positions.begin(), other.positions.end());
+    for (const Tri& t : other.triangles) sphere.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  }
   const TriangleIndex surface(sphere);
   const ParticleSet p = test::vertexParticles(sphere, surface);
   PairCase c;
@@ -180,34 +186,63 @@ double rms(const std::vector<Vec3>& a) {
   return std::sqrt(s / a.size());
 }
 
+// One evaluation of eqs. (3), (5) and XSPH through the pair loops against referenceStep:
+// the largest error of each field relative to its RMS. `ws` keeps the pair workspace.
+struct PairErrors {
+  double drho, accel, xsph;
+};
+PairErrors pairErrors(PairCase& c, double sound, PairWorkspace& ws) {
+  std::vector<double> drho, refDrho;
+  std::vector<Vec3> accel, refAccel, refXsph;
+  referenceStep(c, refDrho, refAccel, refXsph);
+  eulerRates(c.s, c.nb, c.kernel, Vec3::Zero(), sound, 1.0, drho, accel, ws);
+  const std::vector<Vec3> v0 = c.s.velocity;
+  xsphCorrection(c.s, c.nb, c.kernel, sound, 1.0, 1.0, ws);
+  double eDrho = 0, eAccel = 0, eXsph = 0;
+  for (size_t i = 0; i < c.s.size(); ++i) {
+    eDrho = std::max(eDrho, std::abs(drho[i] - refDrho[i]));
+    eAccel = std::max(eAccel, (accel[i] - refAccel[i]).norm());
+    eXsph = std::max(eXsph, (c.s.velocity[i] - v0[i] - refXsph[i]).norm());
+  }
+  return {eDrho / rms(refDrho), eAccel / rms(refAccel), eXsph / rms(refXsph)};
+}
+
 }  // namespace
 
 TEST(PairLoops, AgreeWithDoublePrecisionAtAnyScale) {
   for (KernelType type : {KernelType::M5, KernelType::Liu})
     for (double scale : {1e-6, 1.0, 1e6}) {  // the single-precision terms are scale-free
       PairCase c = pairCase(type, scale);
-      std::vector<double> drho, refDrho;
-      std::vector<Vec3> accel, refAccel, refXsph;
-      referenceStep(c, refDrho, refAccel, refXsph);
       PairWorkspace ws;
-      const double sound = 10.0 * scale;
-      eulerRates(c.s, c.nb, c.kernel, Vec3::Zero(), sound, 1.0, drho, accel, ws);
-      const std::vector<Vec3> v0 = c.s.velocity;
-      xsphCorrection(c.s, c.nb, c.kernel, sound, 1.0, 1.0, ws);
-      double eDrho = 0, eAccel = 0, eXsph = 0;
-      for (size_t i = 0; i < c.s.size(); ++i) {
-        eDrho = std::max(eDrho, std::abs(drho[i] - refDrho[i]));
-        eAccel = std::max(eAccel, (accel[i] - refAccel[i]).norm());
-        eXsph = std::max(eXsph, (c.s.velocity[i] - v0[i] - refXsph[i]).norm());
-      }
+      const PairErrors e = pairErrors(c, 10.0 * scale, ws);
       std::printf("[ info ] %s scale %g: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
-                  type == KernelType::M5 ? "M5" : "Liu", scale, eDrho / rms(refDrho), eAccel / rms(refAccel),
-                  eXsph / rms(refXsph));
+                  type == KernelType::M5 ? "M5" : "Liu", scale, e.drho, e.accel, e.xsph);
       // Largest error relative to the field's RMS: float rounding of ~40 terms.
-      EXPECT_LT(eDrho / rms(refDrho), 1e-5) << "scale " << scale;
-      EXPECT_LT(eAccel / rms(refAccel), 1e-5) << "scale " << scale;
-      EXPECT_LT(eXsph / rms(refXsph), 1e-5) << "scale " << scale;
+      EXPECT_LT(e.drho, 1e-5) << "scale " << scale;
+      EXPECT_LT(e.accel, 1e-5) << "scale " << scale;
+      EXPECT_LT(e.xsph, 1e-5) << "scale " << scale;
     }
+}
+
+// Where the curve order jumps between two distant parts inside one block, the block-relative
+// offsets lose precision in proportion to the block's span (pair_terms.h): the error stays
+// within 1e-5 + 1e-7 x (the widest block's span in h) of the RMS.
+TEST(PairLoops, PrecisionFollowsTheBlockSpanAcrossDistantParts) {
+  for (double apart : {50.0, 5000.0}) {
+    PairCase c = pairCase(KernelType::M5, 1.0, apart);
+    PairWorkspace ws;
+    const PairErrors e = pairErrors(c, 10.0, ws);
+    double span = 0;  // the widest block, in h
+    for (size_t j = 0; j < ws.px.size(); ++j)
+      span = std::max({span, std::abs(double(ws.px[j])), std::abs(double(ws.py[j])), std::abs(double(ws.pz[j]))});
+    std::printf("[ info ] two spheres %g radii apart, widest block %.0f h: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
+                apart, span, e.drho, e.accel, e.xsph);
+    const double bound = 1e-5 + 1e-7 * span;
+    EXPECT_GT(span, 100.0) << "no block spans the two spheres: the case tests nothing";
+    EXPECT_LT(e.drho, bound);
+    EXPECT_LT(e.accel, bound);
+    EXPECT_LT(e.xsph, bound);
+  }
 }
 
 TEST(PairLoops, Avx2CopyGivesTheGenericBits) {

@@ -43,15 +43,24 @@ void expectSameLists(const NeighbourList& got, const NeighbourList& want, const 
     ASSERT_EQ(got.offset[i + 1], want.offset[i + 1]) << what << ", point " << i;
     for (long k = want.offset[i]; k < want.offset[i + 1]; ++k) ASSERT_EQ(got.index[k], want.index[k]) << what;
   }
+  // The blocks of kPairBlock particles holding each point's neighbours, once each, ascending.
+  ASSERT_EQ(got.blockOffset.size(), want.offset.size()) << what;
+  for (size_t i = 0; i + 1 < want.offset.size(); ++i) {
+    std::vector<int> blocks;
+    for (long k = want.offset[i]; k < want.offset[i + 1]; ++k)
+      if (blocks.empty() || blocks.back() != want.index[k] / kPairBlock) blocks.push_back(want.index[k] / kPairBlock);
+    const std::vector<int> listed(got.block.begin() + got.blockOffset[i], got.block.begin() + got.blockOffset[i + 1]);
+    ASSERT_EQ(listed, blocks) << what << ", point " << i;
+  }
 }
 
-// The lists of findNeighbours on the points in Morton order and in the given order.
+// The lists of findNeighbours on the points in Hilbert order and in the given order.
 void expectMatchesBruteForce(std::vector<Vec3> p, double radius, const std::string& what) {
   expectSameLists(findNeighbours(p, radius), bruteForce(p, radius), what + " (given order)");
   const std::vector<int> order = hilbertOrder(p);
   std::vector<Vec3> sorted(p.size());
   for (size_t k = 0; k < p.size(); ++k) sorted[k] = p[order[k]];
-  expectSameLists(findNeighbours(sorted, radius), bruteForce(sorted, radius), what + " (Morton order)");
+  expectSameLists(findNeighbours(sorted, radius), bruteForce(sorted, radius), what + " (Hilbert order)");
 }
 
 std::vector<Vec3> fibonacciSphere(int n, double radius) {

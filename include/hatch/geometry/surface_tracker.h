@@ -26,9 +26,11 @@ class SurfaceTracker {
 
   size_t size() const { return count_.size(); }
   const TriangleIndex& index() const { return surface_; }
-  long rebuilds() const;  // list builds over all slots so far
+  long rebuilds() const;      // list builds over all slots so far
+  long listAnswers() const;   // queries answered from a list (the rest went to the BVH)
 
   static constexpr int kCapacity = 12;  // triangles per list
+  static_assert(kCapacity <= 255, "list lengths are kept in a byte");
 
  private:
   SurfacePoint rebuild(size_t i, const Vec3& p, int hint);
@@ -42,6 +44,7 @@ class SurfaceTracker {
   std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
   std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
   std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()
+  std::vector<std::int32_t> answers_; // per slot, summed by listAnswers()
 };
 
 }  // namespace hatch
