@@ -28,53 +28,59 @@ namespace {
 constexpr long kBlock = 128;  // particles per call of the pair loops
 static_assert(kPairBlock == pairs::kBlockWidth, "one block width for the lists and the pair loops");
 
-long paddedSize(long n) { return (n + kPairBlock - 1) / kPairBlock * kPairBlock; }
+// Slot of particle i (pairSlots), and the number of slots in whole blocks.
+long slotOf(const PairWorkspace& ws, long i) { return ws.slotOf.empty() ? i : ws.slotOf[i]; }
+long slotCount(const PairWorkspace& ws, long n) {
+  const long used = n == 0 ? 0 : slotOf(ws, n - 1) + 1;
+  return (used + kPairBlock - 1) / kPairBlock * kPairBlock;
+}
 
 // Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these);
 // the padding is at rest with rho = rho0.
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
-  const long n = static_cast<long>(s.size()), padded = paddedSize(n);
-  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(padded, 0.0f);
-  ws.rho.assign(padded, 1.0f);
+  const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
+  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(slots, 0.0f);
+  ws.rho.assign(slots, 1.0f);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    ws.vx[i] = static_cast<float>(s.velocity[i].x() / c);
-    ws.vy[i] = static_cast<float>(s.velocity[i].y() / c);
-    ws.vz[i] = static_cast<float>(s.velocity[i].z() / c);
-    ws.rho[i] = static_cast<float>(s.density[i] / rho0);
+    const long j = slotOf(ws, i);
+    ws.vx[j] = static_cast<float>(s.velocity[i].x() / c);
+    ws.vy[j] = static_cast<float>(s.velocity[i].y() / c);
+    ws.vz[j] = static_cast<float>(s.velocity[i].z() / c);
+    ws.rho[j] = static_cast<float>(s.density[i] / rho0);
   }
 }
 
 // Everything the pair loops read, scaled as pair_terms_api.h says; the padding is massless
-// and sits on particle 0.
+// and sits on its block's origin.
 void scaleSources(const FluidState& s, double h, double c, double rho0, PairWorkspace& ws) {
-  const long n = static_cast<long>(s.size()), padded = paddedSize(n);
-  ws.x.assign(padded, s.position[0].x());
-  ws.y.assign(padded, s.position[0].y());
-  ws.z.assign(padded, s.position[0].z());
-  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(padded, 0.0f);
+  const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
+  for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->assign(slots, 0.0);
+  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(slots, 0.0f);
   scaleVelocities(s, c, rho0, ws);
   const double invH = 1.0 / h, invH2 = invH * invH, c2 = c * c;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
-    ws.x[i] = s.position[i].x(); ws.y[i] = s.position[i].y(); ws.z[i] = s.position[i].z();
+    const long j = slotOf(ws, i);
+    ws.x[j] = s.position[i].x(); ws.y[j] = s.position[i].y(); ws.z[j] = s.position[i].z();
     const double rho = s.density[i];
-    ws.vol[i] = static_cast<float>(s.mass[i] / rho * invH2);
-    ws.mass[i] = static_cast<float>(s.mass[i] / rho0 * invH2);
-    ws.pr[i] = static_cast<float>(rho0 * s.pressure[i] / (c2 * rho * rho));
-    ws.nx[i] = static_cast<float>(s.normal[i].x());
-    ws.ny[i] = static_cast<float>(s.normal[i].y());
-    ws.nz[i] = static_cast<float>(s.normal[i].z());
+    ws.vol[j] = static_cast<float>(s.mass[i] / rho * invH2);
+    ws.mass[j] = static_cast<float>(s.mass[i] / rho0 * invH2);  // > 0: zero marks the padding
+    ws.pr[j] = static_cast<float>(rho0 * s.pressure[i] / (c2 * rho * rho));
+    ws.nx[j] = static_cast<float>(s.normal[i].x());
+    ws.ny[j] = static_cast<float>(s.normal[i].y());
+    ws.nz[j] = static_cast<float>(s.normal[i].z());
   }
-  // Block origins (first particle) and block-relative positions in h units.
-  const long blocks = padded / kPairBlock;
+  // Block origins (the first slot, always a particle) and block-relative positions in h units.
+  const long blocks = slots / kPairBlock;
   for (std::vector<double>* a : {&ws.ox, &ws.oy, &ws.oz}) a->resize(blocks);
-  for (std::vector<float>* a : {&ws.px, &ws.py, &ws.pz}) a->resize(padded);
+  for (std::vector<float>* a : {&ws.px, &ws.py, &ws.pz}) a->resize(slots);
 #pragma omp parallel for schedule(static)
   for (long b = 0; b < blocks; ++b) {
     const long j0 = b * kPairBlock;
     ws.ox[b] = ws.x[j0]; ws.oy[b] = ws.y[j0]; ws.oz[b] = ws.z[j0];
     for (long j = j0; j < j0 + kPairBlock; ++j) {
+      if (ws.mass[j] == 0.0f) { ws.x[j] = ws.ox[b]; ws.y[j] = ws.oy[b]; ws.z[j] = ws.oz[b]; }  // padding
       ws.px[j] = static_cast<float>((ws.x[j] - ws.ox[b]) * invH);
       ws.py[j] = static_cast<float>((ws.y[j] - ws.oy[b]) * invH);
       ws.pz[j] = static_cast<float>((ws.z[j] - ws.oz[b]) * invH);
@@ -86,7 +92,8 @@ pairs::PairSources view(const PairWorkspace& ws, const NeighbourList& nb, double
   return {ws.x.data(),  ws.y.data(),   ws.z.data(),    ws.ox.data(),   ws.oy.data(),  ws.oz.data(),
           ws.px.data(), ws.py.data(),  ws.pz.data(),   1.0 / h,        ws.vx.data(),  ws.vy.data(),
           ws.vz.data(), ws.vol.data(), ws.mass.data(), ws.pr.data(),   ws.rho.data(), ws.nx.data(),
-          ws.ny.data(), ws.nz.data(),  nb.blockOffset.data(), nb.block.data()};
+          ws.ny.data(), ws.nz.data(),  nb.blockOffset.data(), nb.block.data(),
+          ws.slotOf.empty() ? nullptr : ws.slotOf.data()};
 }
 
 int kernelCode(const Kernel& kernel) { return kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu; }

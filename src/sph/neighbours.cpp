@@ -225,15 +225,17 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
 
 namespace {
 
-// The distinct blocks j / kPairBlock of every particle's (ascending) list.
-void listBlocks(NeighbourList& list) {
+// The distinct blocks slotOf[j] / kPairBlock of every particle's list (ascending slots,
+// since slotOf ascends with j).
+void listBlocks(NeighbourList& list, const std::vector<int>& slotOf) {
   const long n = static_cast<long>(list.size());
   std::vector<long> count(n + 1, 0);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     long c = 0;
     for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
-      const long b = list.index[k] / kPairBlock;
+      const int j = list.index[k];
+      const long b = (slotOf.empty() ? j : slotOf[j]) / kPairBlock;
       c += b != last;
       last = b;
     }
@@ -245,7 +247,8 @@ void listBlocks(NeighbourList& list) {
   for (long i = 0; i < n; ++i) {
     long out = count[i];
     for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
-      const long b = list.index[k] / kPairBlock;
+      const int j = list.index[k];
+      const long b = (slotOf.empty() ? j : slotOf[j]) / kPairBlock;
       if (b != last) list.block[out++] = static_cast<int>(b);
       last = b;
     }
@@ -255,7 +258,24 @@ void listBlocks(NeighbourList& list) {
 
 }  // namespace
 
-NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius) {
+std::vector<int> pairSlots(const std::vector<Vec3>& points, double span) {
+  const long n = static_cast<long>(points.size());
+  std::vector<int> slotOf(n);
+  long slot = 0, blockStart = 0;  // next slot; first slot of the current block
+  Vec3 origin = Vec3::Zero();
+  for (long i = 0; i < n; ++i) {
+    const bool full = slot - blockStart == kPairBlock;
+    if (full || (slot > blockStart && (points[i] - origin).cwiseAbs().maxCoeff() > span)) {
+      slot = blockStart + kPairBlock;  // pad the rest of the block
+      blockStart = slot;
+    }
+    if (slot == blockStart) origin = points[i];
+    slotOf[i] = static_cast<int>(slot++);
+  }
+  return slotOf;
+}
+
+NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf) {
   const long n = static_cast<long>(points.size());
   NeighbourList list;
   list.radius = radius;
@@ -275,7 +295,7 @@ NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius) {
   for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
   list.index.reserve(list.offset[n]);
   for (const BlockWork& w : work) list.index.insert(list.index.end(), w.out.get(), w.out.get() + w.used);
-  listBlocks(list);
+  listBlocks(list, slotOf);
   return list;
 }
 

@@ -13,10 +13,10 @@
 //
 // Scale-free single precision: positions are stored relative to their block's origin (its
 // first particle) in units of h, so an offset x_ij / h = (x_i - o_b) / h - (x_j - o_b) / h has
-// a rounding error of ~6e-8 x (the block's span in h) h whatever the model's size: ~1e-7 h
-// in a compact block, more where the curve order jumps inside a block (a block spanning two
-// distant parts of a model; measured on a 1M-particle sphere: 2.5% of the blocks span more
-// than 10 h, the widest 308 h, an error of 2e-5 h there). Velocities in units of c,
+// a rounding error of ~6e-8 x (the block's span in h + |x_ij| / h) h whatever the model's
+// size. The solver's blocks span at most 4 h when built (pairSlots: a new block, padded,
+// where the curve order jumps) and grow only by the particles' motion, so ~1e-6 h; the
+// identity layout (tests) can span far where the order jumps. Velocities in units of c,
 // masses and volumes in units of rho0 h^2 and h^2, pressures as rho0 p / (c^2 rho^2);
 // the dimensional factors are applied per particle, in double, by the caller
 // (euler_equations.cpp, xsph.cpp). Every single-precision quantity is then of order 1
@@ -65,9 +65,10 @@ inline float laneSum(const float* a) {
 template <int T>
 void particleRates(const PairSources& s, long i, double out[4]) {
   alignas(64) float accD[kLanes] = {}, accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
-  const double xi = s.x[i], yi = s.y[i], zi = s.z[i], invH = s.invH;
-  const float ui = s.vx[i], vi = s.vy[i], wi = s.vz[i], pri = s.pr[i];
-  const float nx = s.nx[i], ny = s.ny[i], nz = s.nz[i];
+  const long si = s.slot ? s.slot[i] : i;
+  const double xi = s.x[si], yi = s.y[si], zi = s.z[si], invH = s.invH;
+  const float ui = s.vx[si], vi = s.vy[si], wi = s.vz[si], pri = s.pr[si];
+  const float nx = s.nx[si], ny = s.ny[si], nz = s.nz[si];
   for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
     const long b = s.block[k], j0 = b * kLanes;
     // x_i relative to the block's origin, in h units (double, then single precision).
@@ -99,8 +100,9 @@ void particleRates(const PairSources& s, long i, double out[4]) {
 template <int T>
 void particleXsph(const PairSources& s, long i, double out[3]) {
   alignas(64) float accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
-  const double xi = s.x[i], yi = s.y[i], zi = s.z[i], invH = s.invH;
-  const float vx = s.vx[i], vy = s.vy[i], vz = s.vz[i], rho = s.rho[i];
+  const long si = s.slot ? s.slot[i] : i;
+  const double xi = s.x[si], yi = s.y[si], zi = s.z[si], invH = s.invH;
+  const float vx = s.vx[si], vy = s.vy[si], vz = s.vz[si], rho = s.rho[si];
   for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
     const long b = s.block[k], j0 = b * kLanes;
     const float ax = static_cast<float>((xi - s.ox[b]) * invH), ay = static_cast<float>((yi - s.oy[b]) * invH),

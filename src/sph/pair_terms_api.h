@@ -13,7 +13,8 @@ inline constexpr int kBlockWidth = 8;     // particles per block (NeighbourList'
 // units; vx, vy, vz = v / c; vol = m / (rho h^2);
 // mass = m / (rho0 h^2); pr = rho0 p / (c^2 rho^2); rho = rho / rho0; n = n_T; every array
 // padded to whole blocks of kBlockWidth with massless particles (vol = mass = pr = v = 0,
-// rho = 1, any finite position). The blocks holding i's neighbours:
+// rho = 1, any finite position); every array is indexed by slot. The blocks holding i's
+// neighbours:
 // block[blockOffset[i] .. blockOffset[i + 1]), ascending.
 struct PairSources {
   const double *x, *y, *z;     // particle i's position
@@ -23,6 +24,7 @@ struct PairSources {
   const float *vx, *vy, *vz, *vol, *mass, *pr, *rho, *nx, *ny, *nz;
   const long* blockOffset;
   const int* block;
+  const int* slot;  // particle i's slot in the arrays above (nullptr: slot = i)
 };
 
 struct PairLoops {

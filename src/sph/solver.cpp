@@ -29,6 +29,7 @@ using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 constexpr double kCollisionReach = 0.25;  // x h: motion allowed before a particle's triangle list is rebuilt
+constexpr double kBlockSpan = 4.0;        // x h: largest distance from a pair block's first particle
 
 [[noreturn]] void usage(const std::string& what) { throw Error(Error::Kind::Usage, "", "SPH: " + what); }
 
@@ -113,6 +114,7 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   // Candidate lists valid within h / 4: about ten steps at the run's final speed (h / 40 a step).
   tracker = std::make_unique<SurfaceTracker>(surface, kCollisionReach * kernel.h(), n);
   collide(s, *tracker);
+  pairs.slotOf = pairSlots(s.position, kBlockSpan * kernel.h());  // compact blocks for the pair loops
   equationOfState(s, report.soundSpeed, params.rho0);
 }
 
@@ -152,7 +154,7 @@ void SphSolver::Impl::updateNeighbours() {
     if (moved2 < 0.25 * skin * skin) return;  // everybody moved less than half the skin
   }
   const auto t0 = Clock::now();
-  neighbours = findNeighbours(s.position, kernel.support() + skin);
+  neighbours = findNeighbours(s.position, kernel.support() + skin, pairs.slotOf);
   builtAt = s.position;
   report.neighbourRebuilds += 1;
   report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.index.size()) / n : 0.0;

@@ -16,10 +16,11 @@ namespace pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
-// The same pairs by aligned blocks of kPairBlock consecutive particles: particle i's
-// neighbours lie in blocks block[blockOffset[i] .. blockOffset[i + 1]) (block b holds
-// particles kPairBlock b .. kPairBlock b + kPairBlock - 1), each listed once, ascending.
-// The pair loops evaluate whole blocks with contiguous loads (pair_terms.h).
+// The same pairs by aligned blocks of kPairBlock slots: particle j sits in slot slotOf[j]
+// (pairSlots), block b holds slots kPairBlock b .. kPairBlock b + kPairBlock - 1, and
+// particle i's neighbours lie in blocks block[blockOffset[i] .. blockOffset[i + 1]), each
+// listed once, ascending. The pair loops evaluate whole blocks with contiguous loads
+// (pair_terms.h).
 inline constexpr int kPairBlock = 8;
 struct NeighbourList {
   std::vector<long> offset;  // size N + 1
@@ -35,8 +36,15 @@ struct NeighbourList {
 std::vector<int> hilbertOrder(const std::vector<Vec3>& points);
 
 // All pairs closer than `radius` (model units) through a nanoflann kd-tree, queried
-// in index order (curve order once the points are sorted), and their blocks.
-NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius);
+// in index order (curve order once the points are sorted), and their blocks for the slot
+// map `slotOf` (empty: slot = index).
+NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf = {});
+
+// Slots for the pair loops' blocks: consecutive points share a block of kPairBlock slots
+// while they stay within `span` (model units, max norm) of the block's first point; a
+// point farther away starts a new block, the rest of the old one is padding. Returns
+// slotOf (ascending); the slot count is slotOf.back() + 1 rounded up to whole blocks.
+std::vector<int> pairSlots(const std::vector<Vec3>& points, double span);
 
 // The fluid state the step functions read and write.
 struct FluidState {
@@ -52,6 +60,7 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0);
 // Workspace of the pair loops (pair_terms.h): the particles scaled to single precision
 // (positions relative to their block's origin) and the per-particle sums.
 struct PairWorkspace {
+  std::vector<int> slotOf;  // particle -> slot (empty: slot = particle)
   std::vector<double> x, y, z;  // padded to whole blocks with massless particles
   std::vector<double> ox, oy, oz;  // block origins
   std::vector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;

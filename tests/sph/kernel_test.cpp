@@ -245,6 +245,33 @@ TEST(PairLoops, PrecisionFollowsTheBlockSpanAcrossDistantParts) {
   }
 }
 
+// The solver's layout (pairSlots: a new, padded block where the curve order jumps) keeps
+// every block within 4 h of its first particle, and with it the full precision across
+// distant parts.
+TEST(PairLoops, CompactSlotsKeepThePrecisionAcrossDistantParts) {
+  for (double apart : {50.0, 5000.0}) {
+    PairCase c = pairCase(KernelType::M5, 1.0, apart);
+    const double h = c.kernel.h();
+    PairWorkspace ws;
+    ws.slotOf = pairSlots(c.s.position, 4.0 * h);
+    for (size_t i = 1; i < ws.slotOf.size(); ++i) ASSERT_GT(ws.slotOf[i], ws.slotOf[i - 1]);
+    for (size_t i = 0; i < ws.slotOf.size(); ++i) {  // within 4 h of the block's first particle
+      size_t first = i;
+      while (first > 0 && ws.slotOf[first - 1] / kPairBlock == ws.slotOf[i] / kPairBlock) --first;
+      ASSERT_EQ(ws.slotOf[first] % kPairBlock, 0) << "a block starts with padding";
+      ASSERT_LE((c.s.position[i] - c.s.position[first]).cwiseAbs().maxCoeff(), 4.0 * h);
+    }
+    c.nb = findNeighbours(c.s.position, c.kernel.support() + 0.25 * h, ws.slotOf);
+    const PairErrors e = pairErrors(c, 10.0, ws);
+    const double slots = static_cast<double>(ws.x.size()) / c.s.size();
+    std::printf("[ info ] two spheres %g radii apart, %.3f slots per particle: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
+                apart, slots, e.drho, e.accel, e.xsph);
+    EXPECT_LT(e.drho, 1e-5);
+    EXPECT_LT(e.accel, 1e-5);
+    EXPECT_LT(e.xsph, 1e-5);
+  }
+}
+
 TEST(PairLoops, Avx2CopyGivesTheGenericBits) {
   const pairs::PairLoops* avx2 = pairs::avx2PairLoops();
   if (!avx2) GTEST_SKIP() << "no AVX2 copy or no AVX2 on this processor";
