@@ -39,8 +39,10 @@ long slotCount(const PairWorkspace& ws, long n) {
 // the padding is at rest with rho = rho0.
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
-  for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(slots, 0.0f);
-  ws.rho.assign(slots, 1.0f);
+  if (static_cast<long>(ws.rho.size()) != slots) {  // padding values set once: they never change
+    for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(slots, 0.0f);
+    ws.rho.assign(slots, 1.0f);
+  }
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const long j = slotOf(ws, i);
@@ -55,8 +57,10 @@ void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& 
 // and sits on its block's origin.
 void scaleSources(const FluidState& s, double h, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
-  for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->assign(slots, 0.0);
-  for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(slots, 0.0f);
+  if (static_cast<long>(ws.mass.size()) != slots) {  // padding values set once (positions: below)
+    for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->assign(slots, 0.0);
+    for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(slots, 0.0f);
+  }
   scaleVelocities(s, c, rho0, ws);
   const double invH = 1.0 / h, invH2 = invH * invH, c2 = c * c;
 #pragma omp parallel for schedule(static)

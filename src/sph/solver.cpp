@@ -71,7 +71,7 @@ struct SphSolver::Impl {
   std::vector<int> order;  // internal index -> caller's index
   NeighbourList neighbours;
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
-  std::vector<double> drhoDt;
+  std::vector<double> drhoDt, cosines;  // cosines: workspace of measureAlignment
   std::vector<Vec3> accel, sphNormals;
   PairWorkspace pairs;  // workspace of the pair loops
   Vec3 gravity = Vec3::Zero(), center = Vec3::Zero();
@@ -201,7 +201,8 @@ void SphSolver::Impl::measureAlignment() {
   const long n = static_cast<long>(s.size());
   const double gMag = gravity.norm();
   if (gMag == 0.0 || n == 0) return;
-  std::vector<double> cosine(n, 2.0);  // 2: not counted
+  std::vector<double>& cosine = cosines;  // 2: not counted
+  cosine.assign(n, 2.0);
   const double vTiny = 1e-9 * gMag * report.dt;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {

@@ -60,7 +60,7 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0);
 // Workspace of the pair loops (pair_terms.h): the particles scaled to single precision
 // (positions relative to their block's origin) and the per-particle sums.
 struct PairWorkspace {
-  std::vector<int> slotOf;  // particle -> slot (empty: slot = particle)
+  std::vector<int> slotOf;  // particle -> slot (empty: slot = particle); fixed once used
   std::vector<double> x, y, z;  // padded to whole blocks with massless particles
   std::vector<double> ox, oy, oz;  // block origins
   std::vector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
