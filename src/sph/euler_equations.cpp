@@ -92,12 +92,12 @@ void scaleSources(const FluidState& s, double h, double c, double rho0, PairWork
   }
 }
 
-pairs::PairSources view(const PairWorkspace& ws, const NeighbourList& nb, double h) {
+pairs::PairSources view(PairWorkspace& ws, const NeighbourList& nb, double h, bool weights) {
   return {ws.x.data(),  ws.y.data(),   ws.z.data(),    ws.ox.data(),   ws.oy.data(),  ws.oz.data(),
           ws.px.data(), ws.py.data(),  ws.pz.data(),   1.0 / h,        ws.vx.data(),  ws.vy.data(),
           ws.vz.data(), ws.vol.data(), ws.mass.data(), ws.pr.data(),   ws.rho.data(), ws.nx.data(),
           ws.ny.data(), ws.nz.data(),  nb.blockOffset.data(), nb.block.data(),
-          ws.slotOf.empty() ? nullptr : ws.slotOf.data()};
+          ws.slotOf.empty() ? nullptr : ws.slotOf.data(), weights ? ws.weights.data() : nullptr};
 }
 
 int kernelCode(const Kernel& kernel) { return kernel.type() == KernelType::M5 ? pairs::kM5 : pairs::kLiu; }
@@ -114,7 +114,10 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   ws.sums.resize(4 * n);
   if (n == 0) return;
   scaleSources(s, h, c, rho0, ws);
-  const pairs::PairSources src = view(ws, nb, h);
+  // m_j W_ij kept for the XSPH pass: a float per lane of the blocks (~340 bytes a particle).
+  ws.weights.resize(nb.block.size() * kPairBlock);
+  ws.weightsReady = true;
+  const pairs::PairSources src = view(ws, nb, h, true);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
@@ -139,7 +142,8 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
   ws.sums.resize(4 * n);
   const double h = kernel.h();
   scaleVelocities(s, c, rho0, ws);
-  const pairs::PairSources src = view(ws, nb, h);
+  const bool kept = ws.weightsReady && ws.weights.size() == nb.block.size() * kPairBlock;
+  const pairs::PairSources src = view(ws, nb, h, kept);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
@@ -151,6 +155,7 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
     const double* sum = ws.sums.data() + 3 * i;
     s.velocity[i] += scale * Vec3(sum[0], sum[1], sum[2]);
   }
+  ws.weightsReady = false;
 }
 
 }  // namespace hatch

@@ -19,7 +19,7 @@
 // identity layout (tests) can span far where the order jumps. Velocities in units of c,
 // masses and volumes in units of rho0 h^2 and h^2, pressures as rho0 p / (c^2 rho^2);
 // the dimensional factors are applied per particle, in double, by the caller
-// (euler_equations.cpp, xsph.cpp). Every single-precision quantity is then of order 1
+// (euler_equations.cpp). Every single-precision quantity is then of order 1
 // whatever the model's size or units.
 
 #ifndef HATCH_PAIR_ISA
@@ -62,7 +62,7 @@ inline float laneSum(const float* a) {
 // and the padding add exact zeros (W = G = 0 beyond the support; x_ij = v_ij = 0 for i;
 // zero mass and volume for the padding); a pair within float rounding of the support's
 // edge may add a term below 1e-19 instead.
-template <int T>
+template <int T, bool kKeep>
 void particleRates(const PairSources& s, long i, double out[4]) {
   alignas(64) float accD[kLanes] = {}, accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
   const long si = s.slot ? s.slot[i] : i;
@@ -77,6 +77,7 @@ void particleRates(const PairSources& s, long i, double out[4]) {
     const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
     const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *vol = s.vol + j0, *mj = s.mass + j0,
                 *prj = s.pr + j0;
+    [[maybe_unused]] float* __restrict keep = s.weights + k * kLanes;
     for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
       const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];  // x_ij / h
       const float dvx = ui - vxj[l], dvy = vi - vyj[l], dvz = wi - vzj[l];
@@ -90,14 +91,16 @@ void particleRates(const PairSources& s, long i, double out[4]) {
       accD[l] += vol[l] * g * (dvDotX - dvDotN * xDotN);
       const float c = mj[l] * (pri + prj[l]) * g;  // the pressure sum is projected once, after the sum
       accX[l] += c * dx; accY[l] += c * dy; accZ[l] += c * dz;
+      if constexpr (kKeep) keep[l] = mj[l] * w;  // for the XSPH pass
     }
   }
   out[0] = laneSum(accD); out[1] = laneSum(accX); out[2] = laneSum(accY); out[3] = laneSum(accZ);
 }
 
 // XSPH sum for particle i, dimensionless (see pair_terms_api.h), over the same blocks;
-// W recomputed from the unchanged positions (the very same bits as in particleRates).
-template <int T>
+// m_j W_ij from s.weights (kKept), or recomputed from the unchanged positions (the very
+// same bits as in particleRates).
+template <int T, bool kKept>
 void particleXsph(const PairSources& s, long i, double out[3]) {
   alignas(64) float accX[kLanes] = {}, accY[kLanes] = {}, accZ[kLanes] = {};
   const long si = s.slot ? s.slot[i] : i;
@@ -105,16 +108,25 @@ void particleXsph(const PairSources& s, long i, double out[3]) {
   const float vx = s.vx[si], vy = s.vy[si], vz = s.vz[si], rho = s.rho[si];
   for (long k = s.blockOffset[i]; k < s.blockOffset[i + 1]; ++k) {
     const long b = s.block[k], j0 = b * kLanes;
-    const float ax = static_cast<float>((xi - s.ox[b]) * invH), ay = static_cast<float>((yi - s.oy[b]) * invH),
-                az = static_cast<float>((zi - s.oz[b]) * invH);
-    const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
     const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *mj = s.mass + j0, *rj = s.rho + j0;
+    [[maybe_unused]] const float* kept = s.weights + k * kLanes;
+    [[maybe_unused]] const float ax = static_cast<float>((xi - s.ox[b]) * invH),
+                                 ay = static_cast<float>((yi - s.oy[b]) * invH),
+                                 az = static_cast<float>((zi - s.oz[b]) * invH);
+    [[maybe_unused]] const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
+#pragma GCC unroll 1  // a loop the vectoriser takes whole (unrolled first, it is left scalar)
     for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
-      const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];
-      const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
-      float w, g;
-      kernelTerms<T>(q, w, g);
-      const float c = mj[l] * w / (rho + rj[l]);
+      float mw;
+      if constexpr (kKept) {
+        mw = kept[l];
+      } else {
+        const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];
+        const float q = __builtin_sqrtf(dx * dx + dy * dy + dz * dz);
+        float w, g;
+        kernelTerms<T>(q, w, g);
+        mw = mj[l] * w;
+      }
+      const float c = mw / (rho + rj[l]);
       accX[l] += (vxj[l] - vx) * c; accY[l] += (vyj[l] - vy) * c; accZ[l] += (vzj[l] - vz) * c;
     }
   }
@@ -124,18 +136,18 @@ void particleXsph(const PairSources& s, long i, double out[3]) {
 void rates(const PairSources& s, int kernel, long begin, long end, double* out) {
   for (long i = begin; i < end; ++i) {
     if (kernel == kM5)
-      particleRates<kM5>(s, i, out + 4 * i);
+      s.weights ? particleRates<kM5, true>(s, i, out + 4 * i) : particleRates<kM5, false>(s, i, out + 4 * i);
     else
-      particleRates<kLiu>(s, i, out + 4 * i);
+      s.weights ? particleRates<kLiu, true>(s, i, out + 4 * i) : particleRates<kLiu, false>(s, i, out + 4 * i);
   }
 }
 
 void xsph(const PairSources& s, int kernel, long begin, long end, double* out) {
   for (long i = begin; i < end; ++i) {
     if (kernel == kM5)
-      particleXsph<kM5>(s, i, out + 3 * i);
+      s.weights ? particleXsph<kM5, true>(s, i, out + 3 * i) : particleXsph<kM5, false>(s, i, out + 3 * i);
     else
-      particleXsph<kLiu>(s, i, out + 3 * i);
+      s.weights ? particleXsph<kLiu, true>(s, i, out + 3 * i) : particleXsph<kLiu, false>(s, i, out + 3 * i);
   }
 }
 

@@ -25,15 +25,20 @@ struct PairSources {
   const long* blockOffset;
   const int* block;
   const int* slot;  // particle i's slot in the arrays above (nullptr: slot = i)
+  // mass_j W_ij by block entry and lane (weights[kBlockWidth k + l] for block[k]'s lane l):
+  // written by rates, read by xsph instead of recomputing W (nullptr: not kept).
+  float* weights;
 };
 
 struct PairLoops {
   // For i in [begin, end): out[4i] = sum_j vol_j G_ij (dv_ij . P_i x_ij) (the divergence of
   // eq. 3) and out[4i + 1..3] = sum_j mass_j (pr_i + pr_j) G_ij x_ij (eq. 5 before the
-  // tangent-plane projection), with x_ij in h units, dv_ij in c units, G = poly'(q) / q.
+  // tangent-plane projection), with x_ij in h units, dv_ij in c units, G = poly'(q) / q;
+  // and s.weights, when given.
   void (*rates)(const PairSources& s, int kernel, long begin, long end, double* out);
   // For i in [begin, end): out[3i..3i+2] = sum_j mass_j W_ij (v_j - v_i) / (rho_i + rho_j)
-  // (XSPH, velocities in c units, W = poly(q)).
+  // (XSPH, velocities in c units, W = poly(q)), mass_j W_ij read from s.weights when given
+  // (the same bits as recomputed from the same positions).
   void (*xsph)(const PairSources& s, int kernel, long begin, long end, double* out);
 };
 

@@ -65,6 +65,8 @@ struct PairWorkspace {
   std::vector<double> ox, oy, oz;  // block origins
   std::vector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
   std::vector<double> sums;
+  std::vector<float> weights;  // m_j W_ij per block entry and lane, from eulerRates for xsphCorrection
+  bool weightsReady = false;   // weights hold this list's and these positions' values
 };
 
 // Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t
@@ -75,7 +77,8 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
                 const pairs::PairLoops* loops = nullptr);
 
 // XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, on the positions
-// eulerRates left in `ws` (unchanged since) and the updated velocities and densities.
+// eulerRates left in `ws` (unchanged since) and the updated velocities and densities;
+// with the kernel values eulerRates kept (ws.weightsReady), else recomputed: the same bits.
 void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
                     PairWorkspace& ws, const pairs::PairLoops* loops = nullptr);
 

@@ -291,3 +291,30 @@ TEST(PairLoops, Avx2CopyGivesTheGenericBits) {
     }
   }
 }
+
+// The XSPH pass takes m_j W_ij as eulerRates kept them, or recomputes them when they are not
+// kept: the same bits either way, with every copy of the pair loops.
+TEST(PairLoops, XsphFromKeptWeightsGivesTheRecomputedBits) {
+  std::vector<const pairs::PairLoops*> copies{&pairs::genericPairLoops()};
+  if (pairs::avx2PairLoops()) copies.push_back(pairs::avx2PairLoops());
+  for (const pairs::PairLoops* copy : copies)
+    for (KernelType type : {KernelType::M5, KernelType::Liu}) {
+      PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);
+      std::vector<double> drho;
+      std::vector<Vec3> accel;
+      PairWorkspace wa, wb;
+      eulerRates(a.s, a.nb, a.kernel, Vec3(0, 0, -1), 10.0, 1.0, drho, accel, wa, copy);
+      eulerRates(b.s, b.nb, b.kernel, Vec3(0, 0, -1), 10.0, 1.0, drho, accel, wb, copy);
+      ASSERT_TRUE(wa.weightsReady);
+      wb.weightsReady = false;  // recompute W
+      const std::vector<Vec3> v0 = a.s.velocity;
+      xsphCorrection(a.s, a.nb, a.kernel, 10.0, 1.0, 0.5, wa, copy);
+      xsphCorrection(b.s, b.nb, b.kernel, 10.0, 1.0, 0.5, wb, copy);
+      long moved = 0;
+      for (size_t i = 0; i < a.s.size(); ++i) {
+        ASSERT_EQ(a.s.velocity[i], b.s.velocity[i]) << i;
+        moved += a.s.velocity[i] != v0[i];
+      }
+      EXPECT_GT(moved, static_cast<long>(a.s.size()) / 2) << "XSPH changed too few velocities to test anything";
+    }
+}
