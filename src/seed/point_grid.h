@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "hatch/core/types.h"
-#include "big_buffer.h"
+#include "hatch/core/big_buffer.h"
 #include "hatch/geometry/morton.h"
 
 namespace hatch::detail {

@@ -40,7 +40,7 @@ long slotCount(const PairWorkspace& ws, long n) {
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
   if (static_cast<long>(ws.rho.size()) != slots) {  // padding values set once: they never change
-    for (std::vector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(slots, 0.0f);
+    for (detail::BigVector<float>* a : {&ws.vx, &ws.vy, &ws.vz}) a->assign(slots, 0.0f);
     ws.rho.assign(slots, 1.0f);
   }
 #pragma omp parallel for schedule(static)
@@ -58,8 +58,8 @@ void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& 
 void scaleSources(const FluidState& s, double h, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
   if (static_cast<long>(ws.mass.size()) != slots) {  // padding values set once (positions: below)
-    for (std::vector<double>* a : {&ws.x, &ws.y, &ws.z}) a->assign(slots, 0.0);
-    for (std::vector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(slots, 0.0f);
+    for (detail::BigVector<double>* a : {&ws.x, &ws.y, &ws.z}) a->assign(slots, 0.0);
+    for (detail::BigVector<float>* a : {&ws.vol, &ws.mass, &ws.pr, &ws.nx, &ws.ny, &ws.nz}) a->assign(slots, 0.0f);
   }
   scaleVelocities(s, c, rho0, ws);
   const double invH = 1.0 / h, invH2 = invH * invH, c2 = c * c;
@@ -77,8 +77,8 @@ void scaleSources(const FluidState& s, double h, double c, double rho0, PairWork
   }
   // Block origins (the first slot, always a particle) and block-relative positions in h units.
   const long blocks = slots / kPairBlock;
-  for (std::vector<double>* a : {&ws.ox, &ws.oy, &ws.oz}) a->resize(blocks);
-  for (std::vector<float>* a : {&ws.px, &ws.py, &ws.pz}) a->resize(slots);
+  for (detail::BigVector<double>* a : {&ws.ox, &ws.oy, &ws.oz}) a->resize(blocks);
+  for (detail::BigVector<float>* a : {&ws.px, &ws.py, &ws.pz}) a->resize(slots);
 #pragma omp parallel for schedule(static)
   for (long b = 0; b < blocks; ++b) {
     const long j0 = b * kPairBlock;

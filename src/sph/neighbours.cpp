@@ -72,21 +72,27 @@ struct Candidates {
   }
 };
 
+// An int array that only grows, uninitialised (written before read, no zero-filling);
+// the first `used` entries are in use.
+struct Growing {
+  std::unique_ptr<int[]> data;
+  size_t used = 0, capacity = 0;
+  int* room(size_t m) {  // room for m more entries at data[used]
+    if (used + m > capacity) {
+      capacity = std::max(2 * capacity, used + m);
+      std::unique_ptr<int[]> grown(new int[capacity]);
+      std::copy_n(data.get(), used, grown.get());
+      data = std::move(grown);
+    }
+    return data.get() + used;
+  }
+};
+
 // Per-block workspace and output (the neighbours of the block's points, concatenated).
 struct BlockWork {
   std::vector<std::uint32_t> found;  // the kd-tree query's answer
   Candidates group, sub;             // the group's candidates, and those of the sub-group in hand
-  std::unique_ptr<int[]> out;  // uninitialised: written before read, no zero-filling
-  size_t used = 0, capacity = 0;
-  int* room(size_t m) {  // room for m more entries at out[used]
-    if (used + m > capacity) {
-      capacity = std::max(2 * capacity, used + m);
-      std::unique_ptr<int[]> grown(new int[capacity]);
-      std::copy_n(out.get(), used, grown.get());
-      out = std::move(grown);
-    }
-    return out.get() + used;
-  }
+  Growing out, blocks;  // the neighbours, and their pair blocks, of the block's points
 };
 
 // The end of the group starting at `begin`: consecutive points while the group's
@@ -174,32 +180,70 @@ long appendNeighbours(const Vec3& pi, long i, double r2, BlockWork& w) {
   const std::uint32_t self = static_cast<std::uint32_t>(i);
   const size_t at = std::lower_bound(c.index.begin(), c.index.begin() + c.size, self) - c.index.begin();
   const size_t after = at + (at < c.size && c.index[at] == self);
-  int* dst = w.room(c.size);
+  int* dst = w.out.room(c.size);
   const long before = selectWithin(c, 0, at, pi, r2, dst);
   const long count = before + selectWithin(c, after, c.size, pi, r2, dst + before);
-  w.used += count;
+  w.out.used += count;
   return count;
 }
 
+// The distinct pair blocks slotOf[j] / kPairBlock (slotOf empty: j / kPairBlock) of the
+// last `count` neighbours appended to w.out (ascending, since slotOf ascends), appended
+// to w.blocks; how many.
+long appendBlocks(const std::vector<int>& slotOf, long count, BlockWork& w) {
+  const int* nb = w.out.data.get() + w.out.used - count;
+  int* dst = w.blocks.room(count);
+  long c = 0;
+  for (long k = 0, last = -1; k < count; ++k) {
+    const long b = (slotOf.empty() ? nb[k] : slotOf[nb[k]]) / kPairBlock;
+    dst[c] = static_cast<int>(b);
+    c += b != last;
+    last = b;
+  }
+  w.blocks.used += c;
+  return c;
+}
+
 // The neighbours of the points of block b: a kd-tree query per group, the group's
-// candidates narrowed per sub-group, then the exact test per point; counts into offset[i + 1].
-void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double radius, std::vector<long>& offset,
-                 BlockWork& w) {
+// candidates narrowed per sub-group, then the exact test per point; counts into
+// offset[i + 1] and blockOffset[i + 1].
+void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double radius, const std::vector<int>& slotOf,
+                 NeighbourList& list, BlockWork& w) {
   const long n = static_cast<long>(p.size());
   const long begin = b * kBlock, end = std::min(n, begin + kBlock);
   const double r = std::abs(radius), r2 = radius * radius;
-  w.room(static_cast<size_t>(end - begin) * 64);
+  w.out.used = w.blocks.used = 0;
+  w.out.room(static_cast<size_t>(end - begin) * 64);
   for (long g = begin; g < end;) {
     const long ge = groupEnd(p, g, end, kGroupMax, kGroupReach * r);
     queryGroup(tree, p, g, ge, r, w);
     for (long s = g; s < ge;) {
       const long se = groupEnd(p, s, ge, kSubgroupMax, kSubgroupReach * r);
       narrowToSubgroup(p, s, se, r, w);
-      for (long i = s; i < se; ++i) offset[i + 1] = appendNeighbours(p[i], i, r2, w);
+      for (long i = s; i < se; ++i) {
+        const long count = appendNeighbours(p[i], i, r2, w);
+        list.offset[i + 1] = count;
+        list.blockOffset[i + 1] = appendBlocks(slotOf, count, w);
+      }
       s = se;
     }
     g = ge;
   }
+}
+
+// Prefix sums of the counts in offset[1..n] into offsets, and the blocks' lists, in order,
+// into `out` (resized, its storage reused).
+void concatenate(const std::vector<BlockWork>& work, Growing BlockWork::*part, detail::BigVector<long>& offset,
+                 detail::BigVector<int>& out) {
+  const long n = static_cast<long>(offset.size()) - 1;
+  for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  if (static_cast<long>(out.capacity()) < offset[n]) out.reserve(offset[n] + offset[n] / 8);  // room to grow
+  out.resize(offset[n]);
+  std::vector<long> at(work.size() + 1, 0);
+  for (size_t b = 0; b < work.size(); ++b) at[b + 1] = at[b] + static_cast<long>((work[b].*part).used);
+#pragma omp parallel for schedule(static)
+  for (long b = 0; b < static_cast<long>(work.size()); ++b)
+    std::copy_n((work[b].*part).data.get(), (work[b].*part).used, out.data() + at[b]);
 }
 
 }  // namespace
@@ -223,41 +267,6 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
   return order;
 }
 
-namespace {
-
-// The distinct blocks slotOf[j] / kPairBlock of every particle's list (ascending slots,
-// since slotOf ascends with j).
-void listBlocks(NeighbourList& list, const std::vector<int>& slotOf) {
-  const long n = static_cast<long>(list.size());
-  std::vector<long> count(n + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    long c = 0;
-    for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
-      const int j = list.index[k];
-      const long b = (slotOf.empty() ? j : slotOf[j]) / kPairBlock;
-      c += b != last;
-      last = b;
-    }
-    count[i + 1] = c;
-  }
-  for (long i = 0; i < n; ++i) count[i + 1] += count[i];
-  list.block.resize(count[n]);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    long out = count[i];
-    for (long k = list.offset[i], last = -1; k < list.offset[i + 1]; ++k) {
-      const int j = list.index[k];
-      const long b = (slotOf.empty() ? j : slotOf[j]) / kPairBlock;
-      if (b != last) list.block[out++] = static_cast<int>(b);
-      last = b;
-    }
-  }
-  list.blockOffset = std::move(count);
-}
-
-}  // namespace
-
 std::vector<int> pairSlots(const std::vector<Vec3>& points, double span) {
   const long n = static_cast<long>(points.size());
   std::vector<int> slotOf(n);
@@ -275,27 +284,39 @@ std::vector<int> pairSlots(const std::vector<Vec3>& points, double span) {
   return slotOf;
 }
 
-NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf) {
+struct NeighbourWorkspace::Blocks {
+  std::vector<BlockWork> work;
+};
+NeighbourWorkspace::NeighbourWorkspace() : blocks_(std::make_unique<Blocks>()) {}
+NeighbourWorkspace::~NeighbourWorkspace() = default;
+
+void findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf,
+                    NeighbourList& list, NeighbourWorkspace& workspace) {
   const long n = static_cast<long>(points.size());
-  NeighbourList list;
   list.radius = radius;
-  list.offset.assign(n + 1, 0);
-  list.blockOffset.assign(n + 1, 0);
-  if (n == 0) return list;
+  list.offset.resize(n + 1);  // counts written by searchBlock
+  list.blockOffset.resize(n + 1);
+  list.offset[0] = list.blockOffset[0] = 0;
+  list.index.clear();
+  list.block.clear();
+  if (n == 0) return;
   PointCloud cloud{points};
   const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));  // builds in the constructor
 
-  // Query block by block; each block owns its workspace and output.
+  // Query block by block; each block owns its workspace and output (kept from call to call).
   const long blocks = (n + kBlock - 1) / kBlock;
-  std::vector<BlockWork> work(blocks);
+  std::vector<BlockWork>& work = workspace.blocks_->work;
+  work.resize(blocks);
 #pragma omp parallel for schedule(dynamic, 1)
-  for (long b = 0; b < blocks; ++b) searchBlock(tree, points, b, radius, list.offset, work[b]);
+  for (long b = 0; b < blocks; ++b) searchBlock(tree, points, b, radius, slotOf, list, work[b]);
+  concatenate(work, &BlockWork::out, list.offset, list.index);
+  concatenate(work, &BlockWork::blocks, list.blockOffset, list.block);
+}
 
-  // Assemble the compressed lists (prefix sum, then copy block by block).
-  for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  list.index.reserve(list.offset[n]);
-  for (const BlockWork& w : work) list.index.insert(list.index.end(), w.out.get(), w.out.get() + w.used);
-  listBlocks(list, slotOf);
+NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf) {
+  NeighbourList list;
+  NeighbourWorkspace workspace;
+  findNeighbours(points, radius, slotOf, list, workspace);
   return list;
 }
 

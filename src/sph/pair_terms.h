@@ -77,7 +77,7 @@ void particleRates(const PairSources& s, long i, double out[4]) {
     const float *xj = s.px + j0, *yj = s.py + j0, *zj = s.pz + j0;
     const float *vxj = s.vx + j0, *vyj = s.vy + j0, *vzj = s.vz + j0, *vol = s.vol + j0, *mj = s.mass + j0,
                 *prj = s.pr + j0;
-    [[maybe_unused]] float* __restrict keep = s.weights + k * kLanes;
+    alignas(32) float mw[kLanes];  // m_j W_ij, kept for the XSPH pass
     for (int l = 0; l < kLanes; ++l) {  // one block, vectorised
       const float dx = ax - xj[l], dy = ay - yj[l], dz = az - zj[l];  // x_ij / h
       const float dvx = ui - vxj[l], dvy = vi - vyj[l], dvz = wi - vzj[l];
@@ -91,8 +91,10 @@ void particleRates(const PairSources& s, long i, double out[4]) {
       accD[l] += vol[l] * g * (dvDotX - dvDotN * xDotN);
       const float c = mj[l] * (pri + prj[l]) * g;  // the pressure sum is projected once, after the sum
       accX[l] += c * dx; accY[l] += c * dy; accZ[l] += c * dz;
-      if constexpr (kKeep) keep[l] = mj[l] * w;  // for the XSPH pass
+      mw[l] = mj[l] * w;
     }
+    if constexpr (kKeep)  // float stores (no memcpy, which may alias the pointers in s)
+      for (int l = 0; l < kLanes; ++l) s.weights[k * kLanes + l] = mw[l];
   }
   out[0] = laneSum(accD); out[1] = laneSum(accX); out[2] = laneSum(accY); out[3] = laneSum(accZ);
 }

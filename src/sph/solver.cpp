@@ -70,6 +70,7 @@ struct SphSolver::Impl {
   FluidState s;
   std::vector<int> order;  // internal index -> caller's index
   NeighbourList neighbours;
+  NeighbourWorkspace neighbourWork;
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
   std::vector<double> drhoDt, cosines;  // cosines: workspace of measureAlignment
   std::vector<Vec3> accel, sphNormals;
@@ -154,7 +155,7 @@ void SphSolver::Impl::updateNeighbours() {
     if (moved2 < 0.25 * skin * skin) return;  // everybody moved less than half the skin
   }
   const auto t0 = Clock::now();
-  neighbours = findNeighbours(s.position, kernel.support() + skin, pairs.slotOf);
+  findNeighbours(s.position, kernel.support() + skin, pairs.slotOf, neighbours, neighbourWork);
   builtAt = s.position;
   report.neighbourRebuilds += 1;
   report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.index.size()) / n : 0.0;

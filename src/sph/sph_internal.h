@@ -4,8 +4,10 @@
 // the initial positions), one slot per particle; every parallel loop writes only
 // its own slot, so results do not depend on the thread count.
 
+#include <memory>
 #include <vector>
 
+#include "hatch/core/big_buffer.h"
 #include "hatch/core/types.h"
 #include "hatch/sph/kernel.h"
 
@@ -22,11 +24,11 @@ namespace pairs { struct PairLoops; }
 // listed once, ascending. The pair loops evaluate whole blocks with contiguous loads
 // (pair_terms.h).
 inline constexpr int kPairBlock = 8;
-struct NeighbourList {
-  std::vector<long> offset;  // size N + 1
-  std::vector<int> index;
-  std::vector<long> blockOffset;  // size N + 1
-  std::vector<int> block;
+struct NeighbourList {  // (huge-page arrays: big_buffer.h)
+  detail::BigVector<long> offset;  // size N + 1
+  detail::BigVector<int> index;
+  detail::BigVector<long> blockOffset;  // size N + 1
+  detail::BigVector<int> block;
   double radius = 0.0;       // search radius used, model units
   size_t size() const { return offset.empty() ? 0 : offset.size() - 1; }
 };
@@ -39,6 +41,20 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points);
 // in index order (curve order once the points are sorted), and their blocks for the slot
 // map `slotOf` (empty: slot = index).
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf = {});
+// The same into `list`, reusing its storage and the workspace's (no allocation once both
+// have grown to the size of the lists).
+class NeighbourWorkspace {
+ public:
+  NeighbourWorkspace();
+  ~NeighbourWorkspace();
+ private:
+  struct Blocks;
+  std::unique_ptr<Blocks> blocks_;
+  friend void findNeighbours(const std::vector<Vec3>&, double, const std::vector<int>&, NeighbourList&,
+                             NeighbourWorkspace&);
+};
+void findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf,
+                    NeighbourList& list, NeighbourWorkspace& workspace);
 
 // Slots for the pair loops' blocks: consecutive points share a block of kPairBlock slots
 // while they stay within `span` (model units, max norm) of the block's first point; a
@@ -59,13 +75,13 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
 // Workspace of the pair loops (pair_terms.h): the particles scaled to single precision
 // (positions relative to their block's origin) and the per-particle sums.
-struct PairWorkspace {
+struct PairWorkspace {  // (huge-page arrays: big_buffer.h)
   std::vector<int> slotOf;  // particle -> slot (empty: slot = particle); fixed once used
-  std::vector<double> x, y, z;  // padded to whole blocks with massless particles
-  std::vector<double> ox, oy, oz;  // block origins
-  std::vector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
-  std::vector<double> sums;
-  std::vector<float> weights;  // m_j W_ij per block entry and lane, from eulerRates for xsphCorrection
+  detail::BigVector<double> x, y, z;  // padded to whole blocks with massless particles
+  detail::BigVector<double> ox, oy, oz;  // block origins
+  detail::BigVector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
+  detail::BigVector<double> sums;
+  detail::BigVector<float> weights;  // m_j W_ij per block entry and lane, from eulerRates for xsphCorrection
   bool weightsReady = false;   // weights hold this list's and these positions' values
 };
 

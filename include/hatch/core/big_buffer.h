@@ -1,9 +1,10 @@
 #pragma once
-// Private to hatch_seed: an allocator for the seeding's large scratch arrays (tens to
-// hundreds of MB at a million particles). On Linux, blocks of 4 MB and more are
-// 2 MB aligned and marked MADV_HUGEPAGE: touching fresh 4 KB pages cost about 6 ns
-// per byte on the benchmark VM (1.5 s per 256 MB, page faults), transparent huge
-// pages 0.06 s. Contents and results are unaffected.
+// Internal to the library (seeding, SPH solver, surface tracker): an allocator for large
+// arrays (megabytes at 20k particles, hundreds of MB at a million). On Linux, blocks of
+// 2 MB and more are 2 MB aligned, rounded up to whole 2 MB, and marked MADV_HUGEPAGE:
+// touching fresh 4 KB pages cost about 6 ns per byte on the benchmark VM (1.5 s per
+// 256 MB, page faults; ~12 us a fault), transparent huge pages 0.06 s. Contents and
+// results are unaffected.
 
 #include <cstddef>
 #include <cstdlib>
@@ -30,7 +31,7 @@ struct BigAllocator {
     const std::size_t bytes = n * sizeof(T);
     constexpr std::size_t kHuge = std::size_t(2) << 20;
     void* p = nullptr;
-    if (bytes >= 2 * kHuge) {
+    if (bytes >= kHuge) {
       p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
 #ifdef __linux__
       if (p) madvise(p, (bytes + kHuge - 1) / kHuge * kHuge, MADV_HUGEPAGE);
