@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "hatch/core/error.h"
@@ -58,8 +59,8 @@ struct SphSolver::Impl {
   Impl(ParticleSet particles, const TriangleIndex& surface, const SphParams& params);
   void chooseTimeStep();
   void updateNeighbours();
-  void checkMotion() const;
-  void checkDensity();
+  void advect();
+  void afterCollision();
   void measureAlignment();
   [[noreturn]] void diverged(const std::string& cause) const;
 
@@ -72,6 +73,7 @@ struct SphSolver::Impl {
   NeighbourList neighbours;
   NeighbourWorkspace neighbourWork;
   std::vector<Vec3> builtAt;  // positions at the last neighbour build
+  double moved2 = 0.0;        // max squared distance from builtAt, after the last collision
   std::vector<double> drhoDt, cosines;  // cosines: workspace of measureAlignment
   std::vector<Vec3> accel, sphNormals;
   PairWorkspace pairs;  // workspace of the pair loops
@@ -148,73 +150,81 @@ void SphSolver::Impl::diverged(const std::string& cause) const {
 void SphSolver::Impl::updateNeighbours() {
   const long n = static_cast<long>(s.size());
   const double skin = params.neighbourSkin * kernel.h();
-  double moved2 = 0.0;  // max is exact: the reduction is thread-count independent
-  if (!neighbours.offset.empty() && skin > 0.0) {
-#pragma omp parallel for schedule(static) reduction(max : moved2)
-    for (long i = 0; i < n; ++i) moved2 = std::max(moved2, (s.position[i] - builtAt[i]).squaredNorm());
-    if (moved2 < 0.25 * skin * skin) return;  // everybody moved less than half the skin
-  }
+  if (!neighbours.offset.empty() && skin > 0.0 && moved2 < 0.25 * skin * skin) return;  // all moved < skin / 2
   const auto t0 = Clock::now();
   findNeighbours(s.position, kernel.support() + skin, pairs.slotOf, neighbours, neighbourWork);
   builtAt = s.position;
+  moved2 = 0.0;
   report.neighbourRebuilds += 1;
   report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.index.size()) / n : 0.0;
   report.seconds_neighbours += secondsSince(t0);
 }
 
-// After advection, before collision: NaN, a step longer than h, far outside the box.
-void SphSolver::Impl::checkMotion() const {
+// Advection x += v dt, then the checks before collision: NaN, a step longer than h, far
+// outside the box (maxima are exact: the reductions do not depend on the thread count).
+void SphSolver::Impl::advect() {
   const long n = static_cast<long>(s.size());
-  double maxStep = 0.0, maxOut = 0.0;
+  const double dt = report.dt, kInf = std::numeric_limits<double>::infinity();
+  double maxV2 = 0.0, maxOut2 = 0.0;
   long bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxStep, maxOut) reduction(+ : bad)
+#pragma omp parallel for schedule(static) reduction(max : maxV2, maxOut2) reduction(+ : bad)
   for (long i = 0; i < n; ++i) {
-    if (!s.position[i].allFinite() || !s.velocity[i].allFinite()) { ++bad; continue; }
-    maxStep = std::max(maxStep, s.velocity[i].norm() * report.dt);
-    maxOut = std::max(maxOut, (s.position[i] - center).norm());
+    s.position[i] += dt * s.velocity[i];
+    const double v2 = s.velocity[i].squaredNorm(), out2 = (s.position[i] - center).squaredNorm();
+    if (!(v2 < kInf && out2 < kInf)) { ++bad; continue; }  // NaN or infinite (or overflowing: diverged too)
+    maxV2 = std::max(maxV2, v2);
+    maxOut2 = std::max(maxOut2, out2);
   }
   if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite position or velocity");
-  if (maxOut > diagonal) diverged("a particle left the bounding box by more than its half diagonal");
-  if (maxStep > kernel.h()) diverged("a particle moved more than h in one step");
+  if (std::sqrt(maxOut2) > diagonal) diverged("a particle left the bounding box by more than its half diagonal");
+  if (std::sqrt(maxV2) * dt > kernel.h()) diverged("a particle moved more than h in one step");
 }
 
-void SphSolver::Impl::checkDensity() {
+// After collision, one pass: the density check, eq. (4) for the new densities, the
+// alignment with the projected gravity (measureAlignment's terms) and the motion since
+// the last neighbour build.
+void SphSolver::Impl::afterCollision() {
   const long n = static_cast<long>(s.size());
-  double lo = 1.0, hi = 1.0;
+  const double c2 = report.soundSpeed * report.soundSpeed, rho0 = params.rho0, invRho0 = 1.0 / rho0;
+  const double gMag = gravity.norm(), vTiny = 1e-9 * gMag * report.dt;
+  const bool align = gMag > 0.0 && n > 0, tracked = builtAt.size() == static_cast<size_t>(n);
+  cosines.resize(n);
+  double lo = 1.0, hi = 1.0, far2 = 0.0;
   long bad = 0;
-#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi) reduction(+ : bad)
+#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi, far2) reduction(+ : bad)
   for (long i = 0; i < n; ++i) {
-    const double ratio = s.density[i] / params.rho0;
-    if (!std::isfinite(ratio)) { ++bad; continue; }
-    lo = std::min(lo, ratio);
-    hi = std::max(hi, ratio);
+    s.pressure[i] = c2 * (s.density[i] - rho0);  // eq. (4)
+    const double ratio = s.density[i] * invRho0;
+    if (std::isfinite(ratio)) {
+      lo = std::min(lo, ratio);
+      hi = std::max(hi, ratio);
+    } else {
+      ++bad;
+    }
+    if (tracked) far2 = std::max(far2, (s.position[i] - builtAt[i]).squaredNorm());
+    cosines[i] = 2.0;  // not counted
+    if (!align) continue;
+    const Vec3 gt = gravity - gravity.dot(s.normal[i]) * s.normal[i];
+    const double gn2 = gt.squaredNorm(), vn2 = s.velocity[i].squaredNorm();
+    if (gn2 > 0.01 * gMag * gMag && vn2 > vTiny * vTiny) cosines[i] = s.velocity[i].dot(gt) / std::sqrt(gn2 * vn2);
   }
+  moved2 = far2;
   if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite density");
   if (lo < 1.0 / 3.0 || hi > 3.0)
     diverged("density ratio rho / rho0 reached [" + std::to_string(lo) + ", " + std::to_string(hi) +
              "], outside [1/3, 3]");
   report.maxDensityError = std::max(hi - 1.0, 1.0 - lo);
+  if (align) measureAlignment();
 }
 
-// Mean cos(v_tan, g - (g.n) n) where both are non-negligible; sloshing when it falls
-// below 0.5 after having been above 0.9 (SPH-NOTES: "What the flow converges to").
+// Mean cos(v_tan, g - (g.n) n) where both are non-negligible (cosines, from
+// afterCollision); sloshing when it falls below 0.5 after having been above 0.9
+// (SPH-NOTES: "What the flow converges to").
 void SphSolver::Impl::measureAlignment() {
-  const long n = static_cast<long>(s.size());
-  const double gMag = gravity.norm();
-  if (gMag == 0.0 || n == 0) return;
-  std::vector<double>& cosine = cosines;  // 2: not counted
-  cosine.assign(n, 2.0);
-  const double vTiny = 1e-9 * gMag * report.dt;
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const Vec3 gt = gravity - gravity.dot(s.normal[i]) * s.normal[i];
-    const double gn = gt.norm(), vn = s.velocity[i].norm();
-    if (gn > 0.1 * gMag && vn > vTiny) cosine[i] = s.velocity[i].dot(gt) / (gn * vn);
-  }
   double sum = 0.0;
   long count = 0;
-  for (long i = 0; i < n; ++i)  // serial: a fixed summation order
-    if (cosine[i] <= 1.5) { sum += cosine[i]; ++count; }
+  for (double c : cosines)  // serial: a fixed summation order
+    if (c <= 1.5) { sum += c; ++count; }
   if (count == 0) return;
   report.alignment = sum / count;
   maxAlignment = std::max(maxAlignment, report.alignment);
@@ -248,18 +258,13 @@ void SphSolver::step() {
     s.velocity[i] += dt * m.accel[i];  // eq. (6)
   }
   xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
-  // Advection x += v dt.
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) s.position[i] += dt * s.velocity[i];
+  m.advect();  // x += v dt, and the checks before collision
   m.report.seconds_forces += secondsSince(t0);
-  m.checkMotion();
   // Collision with the triangles: back on the surface, v_tan only.
   t0 = Clock::now();
   collide(s, *m.tracker);
   m.report.seconds_collision += secondsSince(t0);
-  m.checkDensity();
-  equationOfState(s, m.report.soundSpeed, m.params.rho0);  // eq. (4) for the new densities
-  m.measureAlignment();
+  m.afterCollision();  // density check, eq. (4), alignment
   // Eq. (7) on the collided positions (the list is exact to within this step's motion).
   if (m.params.sphNormals) sphNormal(s, m.neighbours, m.kernel, m.sphNormals);
 }
