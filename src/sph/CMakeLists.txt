@@ -14,11 +14,13 @@ hatch_module(sph
 # (arguments are sums of squares) and no code reads floating-point trap flags.
 target_compile_options(hatch_sph PRIVATE -fno-math-errno -fno-trapping-math)
 # The pair loops (pair_terms.h) never contract a * b + c into an FMA, so their results do
-# not depend on the instruction set; on x86-64 they are built once more for AVX2 and
-# picked at run time when the processor has it.
+# not depend on the instruction set; on x86-64 they are built twice more, for AVX2 and
+# for AVX-512VL at 256 bits, and the best the processor has is picked at run time.
 set_source_files_properties(pair_terms_generic.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
-  target_sources(hatch_sph PRIVATE pair_terms_avx2.cpp)
+  target_sources(hatch_sph PRIVATE pair_terms_avx2.cpp pair_terms_avx512.cpp)
   set_source_files_properties(pair_terms_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+  set_source_files_properties(pair_terms_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx2;-mavx512f;-mavx512vl;-mprefer-vector-width=256;-mno-fma;-ffp-contract=off")
   target_compile_definitions(hatch_sph PRIVATE HATCH_HAVE_AVX2_COPY)
 endif()

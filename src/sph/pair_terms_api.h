@@ -42,13 +42,15 @@ struct PairLoops {
   void (*xsph)(const PairSources& s, int kernel, long begin, long end, double* out);
 };
 
-// The copy for this processor (AVX2 where the processor has it), chosen once.
+// The copy for this processor (AVX-512VL, else AVX2 where the processor has it), chosen once.
 const PairLoops& pairLoops();
-// Each copy, for the tests: the generic one always, the AVX2 one or nullptr.
+// Each copy, for the tests: the generic one always, the AVX2 and AVX-512VL ones or nullptr.
 const PairLoops& genericPairLoops();
 const PairLoops* avx2PairLoops();
+const PairLoops* avx512PairLoops();
 
 namespace generic { extern const PairLoops loops; }
 namespace avx2 { extern const PairLoops loops; }
+namespace avx512 { extern const PairLoops loops; }
 
 }  // namespace hatch::pairs

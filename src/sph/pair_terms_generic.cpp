@@ -13,8 +13,16 @@ const PairLoops* avx2PairLoops() {
   return nullptr;
 }
 
+const PairLoops* avx512PairLoops() {
+#if defined(HATCH_HAVE_AVX2_COPY)
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl")) return &avx512::loops;
+#endif
+  return nullptr;
+}
+
 const PairLoops& pairLoops() {
-  static const PairLoops* chosen = avx2PairLoops() ? avx2PairLoops() : &genericPairLoops();
+  static const PairLoops* chosen =
+      avx512PairLoops() ? avx512PairLoops() : (avx2PairLoops() ? avx2PairLoops() : &genericPairLoops());
   return *chosen;
 }
 

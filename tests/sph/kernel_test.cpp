@@ -272,31 +272,37 @@ TEST(PairLoops, CompactSlotsKeepThePrecisionAcrossDistantParts) {
   }
 }
 
-TEST(PairLoops, Avx2CopyGivesTheGenericBits) {
-  const pairs::PairLoops* avx2 = pairs::avx2PairLoops();
-  if (!avx2) GTEST_SKIP() << "no AVX2 copy or no AVX2 on this processor";
-  for (KernelType type : {KernelType::M5, KernelType::Liu}) {
-    PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);
-    std::vector<double> drhoA, drhoB;
-    std::vector<Vec3> accelA, accelB;
-    PairWorkspace wa, wb;
-    eulerRates(a.s, a.nb, a.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoA, accelA, wa, &pairs::genericPairLoops());
-    eulerRates(b.s, b.nb, b.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoB, accelB, wb, avx2);
-    xsphCorrection(a.s, a.nb, a.kernel, 10.0, 1.0, 0.5, wa, &pairs::genericPairLoops());
-    xsphCorrection(b.s, b.nb, b.kernel, 10.0, 1.0, 0.5, wb, avx2);
-    ASSERT_EQ(drhoA, drhoB);
-    for (size_t i = 0; i < a.s.size(); ++i) {
-      ASSERT_EQ(accelA[i], accelB[i]) << i;
-      ASSERT_EQ(a.s.velocity[i], b.s.velocity[i]) << i;
+// Every instruction-set copy of the pair loops gives the generic copy's bits.
+TEST(PairLoops, EveryCopyGivesTheGenericBits) {
+  int tested = 0;
+  for (const pairs::PairLoops* copy : {pairs::avx2PairLoops(), pairs::avx512PairLoops()}) {
+    if (!copy) continue;  // not built, or not on this processor
+    ++tested;
+    for (KernelType type : {KernelType::M5, KernelType::Liu}) {
+      PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);
+      std::vector<double> drhoA, drhoB;
+      std::vector<Vec3> accelA, accelB;
+      PairWorkspace wa, wb;
+      eulerRates(a.s, a.nb, a.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoA, accelA, wa, &pairs::genericPairLoops());
+      eulerRates(b.s, b.nb, b.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoB, accelB, wb, copy);
+      xsphCorrection(a.s, a.nb, a.kernel, 10.0, 1.0, 0.5, wa, &pairs::genericPairLoops());
+      xsphCorrection(b.s, b.nb, b.kernel, 10.0, 1.0, 0.5, wb, copy);
+      ASSERT_EQ(drhoA, drhoB);
+      for (size_t i = 0; i < a.s.size(); ++i) {
+        ASSERT_EQ(accelA[i], accelB[i]) << i;
+        ASSERT_EQ(a.s.velocity[i], b.s.velocity[i]) << i;
+      }
     }
   }
+  if (tested == 0) GTEST_SKIP() << "no AVX2 or AVX-512 copy, or neither on this processor";
 }
 
 // The XSPH pass takes m_j W_ij as eulerRates kept them, or recomputes them when they are not
 // kept: the same bits either way, with every copy of the pair loops.
 TEST(PairLoops, XsphFromKeptWeightsGivesTheRecomputedBits) {
   std::vector<const pairs::PairLoops*> copies{&pairs::genericPairLoops()};
-  if (pairs::avx2PairLoops()) copies.push_back(pairs::avx2PairLoops());
+  for (const pairs::PairLoops* copy : {pairs::avx2PairLoops(), pairs::avx512PairLoops()})
+    if (copy) copies.push_back(copy);
   for (const pairs::PairLoops* copy : copies)
     for (KernelType type : {KernelType::M5, KernelType::Liu}) {
       PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);

@@ -6,8 +6,10 @@
 // 256 MB, page faults; ~12 us a fault), transparent huge pages 0.06 s. Contents and
 // results are unaffected.
 
+#include <atomic>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <new>
 #include <vector>
 
@@ -21,6 +23,32 @@ namespace hatch::detail {
 // region's barrier can cost a scheduler slice (ms), more than small loops take.
 inline constexpr long kMinParallel = 32768;
 
+// Blocks of 2 MB and more start a "colour" of 64 to 4032 bytes past a 2 MB boundary, a
+// different one for each block (its start is kept just before it): arrays read side by
+// side at the same index then fall in different cache sets, not all in one.
+inline void* bigAllocate(std::size_t bytes) {
+  constexpr std::size_t kHuge = std::size_t(2) << 20, kLine = 64, kColours = 63;
+  if (bytes < kHuge) return std::malloc(bytes ? bytes : 1);
+  static std::atomic<unsigned> next{0};
+  const std::size_t colour = kLine * (1 + next.fetch_add(1, std::memory_order_relaxed) * 29 % kColours);
+  const std::size_t rounded = (bytes + colour + kHuge - 1) / kHuge * kHuge;
+  char* base = static_cast<char*>(std::aligned_alloc(kHuge, rounded));
+  if (!base) return nullptr;
+#ifdef __linux__
+  madvise(base, rounded, MADV_HUGEPAGE);  // advice only: failure changes nothing
+#endif
+  char* p = base + colour;
+  std::memcpy(p - sizeof(char*), &base, sizeof(char*));
+  return p;
+}
+inline void bigFree(void* p, std::size_t bytes) noexcept {
+  if (!p) return;
+  if (bytes < (std::size_t(2) << 20)) return std::free(p);
+  char* base;
+  std::memcpy(&base, static_cast<char*>(p) - sizeof(char*), sizeof(char*));
+  std::free(base);
+}
+
 template <class T>
 struct BigAllocator {
   using value_type = T;
@@ -28,21 +56,12 @@ struct BigAllocator {
   template <class U>
   BigAllocator(const BigAllocator<U>&) noexcept {}
   T* allocate(std::size_t n) {
-    const std::size_t bytes = n * sizeof(T);
-    constexpr std::size_t kHuge = std::size_t(2) << 20;
-    void* p = nullptr;
-    if (bytes >= kHuge) {
-      p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) / kHuge * kHuge);
-#ifdef __linux__
-      if (p) madvise(p, (bytes + kHuge - 1) / kHuge * kHuge, MADV_HUGEPAGE);
-#endif
-    } else {
-      p = std::malloc(bytes ? bytes : 1);
-    }
+    if (n > std::size_t(-1) / sizeof(T)) throw std::bad_alloc();
+    void* p = bigAllocate(n * sizeof(T));
     if (!p) throw std::bad_alloc();
     return static_cast<T*>(p);
   }
-  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  void deallocate(T* p, std::size_t n) noexcept { bigFree(p, n * sizeof(T)); }
   template <class U>
   bool operator==(const BigAllocator<U>&) const noexcept { return true; }
 };
