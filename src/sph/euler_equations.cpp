@@ -26,6 +26,9 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 namespace {
 
 constexpr long kBlock = 128;  // particles per call of the pair loops
+// Largest m_j W_ij store kept from the rates pass for XSPH (~370k particles; measured with
+// scripts/bench.sh: kept, one force pass 15% faster at 100k, 10% at 300k, 5% slower at 1M).
+constexpr size_t kKeptWeightsMax = size_t(128) << 20;
 static_assert(kPairBlock == pairs::kBlockWidth, "one block width for the lists and the pair loops");
 
 // Slot of particle i (pairSlots), and the number of slots in whole blocks.
@@ -114,10 +117,12 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   ws.sums.resize(4 * n);
   if (n == 0) return;
   scaleSources(s, h, c, rho0, ws);
-  // m_j W_ij kept for the XSPH pass: a float per lane of the blocks (~340 bytes a particle).
-  ws.weights.resize(nb.block.size() * kPairBlock);
-  ws.weightsReady = true;
-  const pairs::PairSources src = view(ws, nb, h, true);
+  // m_j W_ij kept for the XSPH pass, a float per lane of the blocks (~340 bytes a
+  // particle), while they stay cache-sized; beyond, XSPH recomputes them (the same bits).
+  const size_t kept = nb.block.size() * kPairBlock;
+  ws.weightsReady = kept * sizeof(float) <= kKeptWeightsMax;
+  ws.weights.resize(ws.weightsReady ? kept : 0);
+  const pairs::PairSources src = view(ws, nb, h, ws.weightsReady);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
