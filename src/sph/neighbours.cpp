@@ -16,6 +16,7 @@
 #include <numeric>
 
 #include <nanoflann.hpp>
+#include <omp.h>
 
 #include "hatch/geometry/morton.h"
 #include "hatch/geometry/point_cloud.h"
@@ -41,6 +42,8 @@ constexpr double kGroupReach = 2.0;    // a group's bounding box half-diagonal s
 constexpr long kSubgroupMax = 8;       // points sharing one narrowed candidate list at most
 constexpr double kSubgroupReach = 0.5; // the same bound for a sub-group
 constexpr int kLeafSize = 96;          // kd-tree leaf size (the queries are few and large)
+constexpr long kOutSlice = 48;         // arena entries per point for its neighbours (~40 with the default skin)
+constexpr long kBlockSlice = 16;       // and for its pair blocks (~11)
 
 // Result set keeping only the indices (no distance pairs, no sorting).
 struct IndexResultSet {
@@ -72,27 +75,41 @@ struct Candidates {
   }
 };
 
-// An int array that only grows, uninitialised (written before read, no zero-filling);
-// the first `used` entries are in use.
+// An int array that only grows, uninitialised (written before read, no zero-filling),
+// first in a slice of a shared arena (huge pages: one fault for many blocks' outputs),
+// then, if that is too small, on the heap; the first `used` entries are in use.
 struct Growing {
-  std::unique_ptr<int[]> data;
+  int* data = nullptr;
+  std::unique_ptr<int[]> heap;
   size_t used = 0, capacity = 0;
+  void reset(int* slice, size_t size) {  // start over in the arena's slice
+    if (!heap || heap.get() != data) { data = slice; capacity = size; }
+    used = 0;
+  }
   int* room(size_t m) {  // room for m more entries at data[used]
     if (used + m > capacity) {
       capacity = std::max(2 * capacity, used + m);
       std::unique_ptr<int[]> grown(new int[capacity]);
-      std::copy_n(data.get(), used, grown.get());
-      data = std::move(grown);
+      std::copy_n(data, used, grown.get());
+      heap = std::move(grown);
+      data = heap.get();
     }
-    return data.get() + used;
+    return data + used;
   }
 };
 
-// Per-block workspace and output (the neighbours of the block's points, concatenated).
+// Per-thread scratch: the kd-tree query's answer, the group's candidates, and those of
+// the sub-group in hand.
+struct Scratch {
+  std::vector<std::uint32_t> found;
+  Candidates group, sub;
+};
+
+// Per-block output (the neighbours of the block's points and their pair blocks,
+// concatenated), with the scratch of the thread working on it.
 struct BlockWork {
-  std::vector<std::uint32_t> found;  // the kd-tree query's answer
-  Candidates group, sub;             // the group's candidates, and those of the sub-group in hand
-  Growing out, blocks;  // the neighbours, and their pair blocks, of the block's points
+  Growing out, blocks;
+  Scratch* scratch = nullptr;
 };
 
 // The end of the group starting at `begin`: consecutive points while the group's
@@ -134,7 +151,7 @@ void fillCandidates(const std::vector<Vec3>& p, const std::uint32_t* index, size
 }
 
 // All points within r of some member of p[begin, end): one nanoflann ball query, sorted.
-void queryGroup(const KdTree& tree, const std::vector<Vec3>& p, long begin, long end, double r, BlockWork& w) {
+void queryGroup(const KdTree& tree, const std::vector<Vec3>& p, long begin, long end, double r, Scratch& w) {
   Vec3 centre;
   const double reach = groupBall(p, begin, end, r, centre);
   IndexResultSet result{reach * reach, w.found};  // nanoflann: the radius is squared
@@ -166,7 +183,7 @@ long selectWithin(Candidates& c, size_t from, size_t to, const Vec3& q, double r
 }
 
 // The group's candidates within the ball of the sub-group p[begin, end), into w.sub.
-void narrowToSubgroup(const std::vector<Vec3>& p, long begin, long end, double r, BlockWork& w) {
+void narrowToSubgroup(const std::vector<Vec3>& p, long begin, long end, double r, Scratch& w) {
   Vec3 centre;
   const double reach = groupBall(p, begin, end, r, centre);
   w.found.resize(w.group.size);
@@ -176,7 +193,7 @@ void narrowToSubgroup(const std::vector<Vec3>& p, long begin, long end, double r
 
 // The neighbours of point i among w.sub (itself skipped), appended to w.out; how many.
 long appendNeighbours(const Vec3& pi, long i, double r2, BlockWork& w) {
-  Candidates& c = w.sub;
+  Candidates& c = w.scratch->sub;
   const std::uint32_t self = static_cast<std::uint32_t>(i);
   const size_t at = std::lower_bound(c.index.begin(), c.index.begin() + c.size, self) - c.index.begin();
   const size_t after = at + (at < c.size && c.index[at] == self);
@@ -191,7 +208,7 @@ long appendNeighbours(const Vec3& pi, long i, double r2, BlockWork& w) {
 // last `count` neighbours appended to w.out (ascending, since slotOf ascends), appended
 // to w.blocks; how many.
 long appendBlocks(const std::vector<int>& slotOf, long count, BlockWork& w) {
-  const int* nb = w.out.data.get() + w.out.used - count;
+  const int* nb = w.out.data + w.out.used - count;
   int* dst = w.blocks.room(count);
   long c = 0;
   for (long k = 0, last = -1; k < count; ++k) {
@@ -212,14 +229,12 @@ void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double 
   const long n = static_cast<long>(p.size());
   const long begin = b * kBlock, end = std::min(n, begin + kBlock);
   const double r = std::abs(radius), r2 = radius * radius;
-  w.out.used = w.blocks.used = 0;
-  w.out.room(static_cast<size_t>(end - begin) * 64);
   for (long g = begin; g < end;) {
     const long ge = groupEnd(p, g, end, kGroupMax, kGroupReach * r);
-    queryGroup(tree, p, g, ge, r, w);
+    queryGroup(tree, p, g, ge, r, *w.scratch);
     for (long s = g; s < ge;) {
       const long se = groupEnd(p, s, ge, kSubgroupMax, kSubgroupReach * r);
-      narrowToSubgroup(p, s, se, r, w);
+      narrowToSubgroup(p, s, se, r, *w.scratch);
       for (long i = s; i < se; ++i) {
         const long count = appendNeighbours(p[i], i, r2, w);
         list.offset[i + 1] = count;
@@ -243,7 +258,7 @@ void concatenate(const std::vector<BlockWork>& work, Growing BlockWork::*part, d
   for (size_t b = 0; b < work.size(); ++b) at[b + 1] = at[b] + static_cast<long>((work[b].*part).used);
 #pragma omp parallel for schedule(static)
   for (long b = 0; b < static_cast<long>(work.size()); ++b)
-    std::copy_n((work[b].*part).data.get(), (work[b].*part).used, out.data() + at[b]);
+    std::copy_n((work[b].*part).data, (work[b].*part).used, out.data() + at[b]);
 }
 
 }  // namespace
@@ -286,6 +301,8 @@ std::vector<int> pairSlots(const std::vector<Vec3>& points, double span) {
 
 struct NeighbourWorkspace::Blocks {
   std::vector<BlockWork> work;
+  std::vector<Scratch> scratch;              // one per thread
+  detail::BigVector<int> outArena, blockArena;  // kOutSlice, kBlockSlice entries per point
 };
 NeighbourWorkspace::NeighbourWorkspace() : blocks_(std::make_unique<Blocks>()) {}
 NeighbourWorkspace::~NeighbourWorkspace() = default;
@@ -305,10 +322,20 @@ void findNeighbours(const std::vector<Vec3>& points, double radius, const std::v
 
   // Query block by block; each block owns its workspace and output (kept from call to call).
   const long blocks = (n + kBlock - 1) / kBlock;
-  std::vector<BlockWork>& work = workspace.blocks_->work;
-  work.resize(blocks);
+  NeighbourWorkspace::Blocks& ws = *workspace.blocks_;
+  ws.work.resize(blocks);
+  ws.scratch.resize(omp_get_max_threads());
+  ws.outArena.resize(blocks * kBlock * kOutSlice);
+  ws.blockArena.resize(blocks * kBlock * kBlockSlice);
+  std::vector<BlockWork>& work = ws.work;
 #pragma omp parallel for schedule(dynamic, 1)
-  for (long b = 0; b < blocks; ++b) searchBlock(tree, points, b, radius, slotOf, list, work[b]);
+  for (long b = 0; b < blocks; ++b) {
+    BlockWork& w = work[b];
+    w.scratch = &ws.scratch[omp_get_thread_num()];
+    w.out.reset(ws.outArena.data() + b * kBlock * kOutSlice, kBlock * kOutSlice);
+    w.blocks.reset(ws.blockArena.data() + b * kBlock * kBlockSlice, kBlock * kBlockSlice);
+    searchBlock(tree, points, b, radius, slotOf, list, w);
+  }
   concatenate(work, &BlockWork::out, list.offset, list.index);
   concatenate(work, &BlockWork::blocks, list.blockOffset, list.block);
 }

@@ -180,3 +180,20 @@ TEST(FindNeighbours, SameListsForOneAndTwoThreads) {
   EXPECT_EQ(one.index, two.index);
   EXPECT_GT(one.index.size(), 20000u * 30);
 }
+
+// One workspace and one list reused across searches whose lists overflow the workspace's
+// arena and then fit it again, and across point sets of different sizes: every result
+// equals a fresh brute-force one.
+TEST(FindNeighbours, ReusedWorkspaceAndList) {
+  NeighbourWorkspace workspace;
+  NeighbourList list;
+  const std::vector<Vec3> big = fibonacciSphere(3000, 1.0), small = fibonacciSphere(700, 1.0);
+  const double spacing = sphereSpacing(3000, 1.0);
+  int run = 0;
+  for (const auto& [points, radius] : {std::pair{&big, 3.0 * spacing}, std::pair{&big, 20.0 * spacing},
+                                       std::pair{&big, 3.0 * spacing}, std::pair{&small, 0.5},
+                                       std::pair{&big, 20.0 * spacing}, std::pair{&small, 0.1}}) {
+    findNeighbours(*points, radius, {}, list, workspace);
+    expectSameLists(list, bruteForce(*points, radius), "reused workspace, run " + std::to_string(run++));
+  }
+}
