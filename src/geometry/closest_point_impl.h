@@ -46,30 +46,13 @@ inline Vec3 closestOnDegenerate(const Vec3& p, const Vec3& a, const Vec3& b, con
 // true answer, and Ericson's interior division would lose more than that.
 inline constexpr double kDegenerateSin2 = 1e-16;
 
-// A triangle with the query-independent part of closestOnTriangle done once: the same
-// expressions on the same corners, so the same bits (storing them changes no answer).
-struct PreparedTriangle {
-  Vec3 a, b, c, ab, ac, n;  // n = ab x ac, not normalised
-  double n2 = 0.0;          // |n|^2
-  bool degenerate = true;   // handled as its nearest edge (closestOnDegenerate)
-};
-
-inline PreparedTriangle prepareTriangle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  PreparedTriangle t;
-  t.a = a, t.b = b, t.c = c;
-  t.ab = b - a, t.ac = c - a;
-  t.n = t.ab.cross(t.ac);
-  t.n2 = t.n.squaredNorm();
-  t.degenerate = !(t.n2 > kDegenerateSin2 * t.ab.squaredNorm() * t.ac.squaredNorm());
-  return t;
-}
-
 // Ericson, Real-Time Collision Detection (2005), 5.1.5 "Closest point on triangle to point":
 // Voronoi-region tests on the vertices and edges, then the face interior.
-inline Vec3 closestOnPrepared(const Vec3& p, const PreparedTriangle& t, Vec3* bary) {
-  const Vec3 &a = t.a, &b = t.b, &c = t.c, &ab = t.ab, &ac = t.ac, &n = t.n;
-  const double n2 = t.n2;
-  if (t.degenerate) return closestOnDegenerate(p, a, b, c, bary);
+inline Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
+  const Vec3 ab = b - a, ac = c - a;
+  const Vec3 n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  if (!(n2 > kDegenerateSin2 * ab.squaredNorm() * ac.squaredNorm())) return closestOnDegenerate(p, a, b, c, bary);
   // Vertex region A.
   const Vec3 ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
@@ -119,10 +102,6 @@ inline Vec3 closestOnPrepared(const Vec3& p, const PreparedTriangle& t, Vec3* ba
   const double w = ab.cross(ap).dot(n) / n2;
   *bary = Vec3(1.0 - v - w, v, w);
   return a + v * ab + w * ac;
-}
-
-inline Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
-  return closestOnPrepared(p, prepareTriangle(a, b, c), bary);
 }
 
 }  // namespace hatch::detail

@@ -6,10 +6,7 @@
 // dist(a, T*) <= dist(p, T*) + delta <= dist(p, T_a) + delta <= d0 + 2 delta = r,
 // where T_a is a's closest triangle, so T* is in the list; the lexicographic minimum of
 // (squared distance, index) over the list is then the BVH's answer. A rounding slack,
-// relative to the coordinates' magnitude, is taken off delta. Each entry keeps a lower
-// bound f_k <= dist(a, T_k) (the list holds every triangle whose bound is within r, a
-// superset of those within r), so dist(p, T_k) >= f_k - |p - a|: entries with f_k beyond
-// the best distance plus |p - a| need no measuring.
+// relative to the coordinates' magnitude, is taken off delta.
 
 #include "hatch/geometry/surface_tracker.h"
 
@@ -51,8 +48,7 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
       // dist(p, T) >= dist(anchor, T) - |p - anchor|: far list entries need no measuring.
       const double moved = std::sqrt(moved2) + kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
       answers_[i] += 1;
-      // The hint (last step's answer) first: the best distance is then tight from the start.
-      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved, hint);
+      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved);
     }
     hint = list[0];  // last time's nearest triangle
   }
@@ -66,46 +62,38 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
 
 // A new list at p: the triangles within d_hint + 2 reach, where d_hint (the hint
 // triangle's distance) bounds the surface's distance d0 from above, so the list holds
-// every triangle within d0 + 2 reach. They are gathered by lower bounds of their distances
-// (TriangleIndex::nearBounds: a superset, each value <= the distance up to rounding far
-// below the slack), which serve as the list's distances from the anchor (see the top);
-// where more than kCapacity pass, by their exact distances, so that capping keeps the nearest.
+// every triangle within d0 + 2 reach, the closest one first.
 SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
   thread_local std::vector<std::pair<double, int>> found;
   double bound = surface_.closestAmong(p, &hint, 1).distance;  // >= the surface's distance d0
   if (bound > 2.0 * reach_) bound = surface_.closest(p, hint).distance;  // a far hint: ask the BVH for d0
   double r = bound + 2.0 * reach_;
-  surface_.nearBounds(p, r, found);
-  if (found.size() > static_cast<size_t>(kCapacity)) surface_.near(p, r, found);  // crowded: exact distances choose
+  surface_.near(p, r, found);
   size_t k = found.size();
   if (k > static_cast<size_t>(kCapacity)) {
-    // Keep the nearest ones, cut between two different distances: the list then holds
-    // every triangle within r = the last kept distance.
+    // Keep the nearest ones, cut between two different distances: the list is then
+    // exactly the triangles within r = the last kept distance.
     k = kCapacity;
     while (k > 0 && !(found[k - 1].first < found[k].first)) --k;
     r = k > 0 ? found[k - 1].first : 0.0;
   }
   builds_[i] += 1;
   int* list = triangles_.data() + i * kCapacity;
-  double* from = distance_.data() + i * kCapacity;
   for (size_t m = 0; m < k; ++m) {
     list[m] = found[m].second;
-    from[m] = found[m].first;
+    distance_[i * kCapacity + m] = found[m].first;
   }
-  // The answer from the list is exact if the list reaches past it (delta > 0: it then holds
-  // the closest triangle); d0 is its distance.
-  const SurfacePoint best = k > 0 ? surface_.closestAmong(p, list, static_cast<int>(k), from, 0.0, hint) : SurfacePoint();
-  const double d0 = best.distance;
+  const double d0 = k > 0 ? found[0].first : 0.0;
   const double delta = 0.5 * (r - d0) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
   if (k == 0 || !(delta >= kMinUsefulReach * reach_)) {
     count_[i] = 0;  // too many triangles close by: the BVH is cheaper here for a while
     backoff_[i] = kBackoff;
-    return k > 0 && delta > 0.0 ? best : surface_.closest(p, hint);
+    return k > 0 ? surface_.closestAmong(p, list, static_cast<int>(k)) : surface_.closest(p, hint);
   }
   count_[i] = static_cast<std::uint8_t>(k);
   anchor_[i] = p;
   valid2_[i] = delta * delta;
-  return best;
+  return surface_.closestAmong(p, list, static_cast<int>(k));
 }
 
 long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }

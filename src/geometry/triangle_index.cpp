@@ -17,7 +17,6 @@
 
 #include "closest_point_impl.h"
 #include "hatch/core/error.h"
-#include "slab_bound.h"
 
 namespace hatch {
 
@@ -70,31 +69,24 @@ Vec3 triangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-// A triangle as the queries read it: its pruning bound, then its corners and the
-// query-independent part of the exact kernel (one 288-byte record, so that a candidate's
-// bound and, when it is measured, its corners are adjacent).
-struct LeafTri {
-  detail::SlabBound bound;
-  detail::PreparedTriangle tri;
-};
-
 struct TriangleIndex::Impl {
+  std::vector<Vec3> corners;   // 3 per input triangle, input order (for normal())
   std::vector<Node> nodes;
-  std::vector<LeafTri> tris;  // in leaf order
-  std::vector<int> leafIds;   // input triangle index per leaf slot
-  std::vector<int> slotOf;    // leaf slot per input triangle
-  double sceneScale = 0.0;    // max |coordinate| + box diagonal
+  std::vector<std::array<Vec3, 3>> leafTris;  // corners in leaf order
+  std::vector<int> leafIds;                   // input triangle index in leaf order
+  std::vector<Vec3> leafPlane;  // unit normal per leaf triangle, zero where too thin to prune with
+  double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
-  void build(std::vector<BuildItem>& items, const std::vector<Vec3>& corners);
-  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth, const std::vector<Vec3>& corners);
+  void build(std::vector<BuildItem>& items);
+  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth);
   int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
+  std::vector<Vec3> planes;     // pruningNormal per input triangle (for closestAmong)
 
   template <class Visit>
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
-  void near(const Vec3& p, double radius, bool exact, std::vector<std::pair<double, int>>& out) const;
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved,
-                            int first) const;
+  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved) const;
 };
 
 namespace {
@@ -107,6 +99,18 @@ double boxDistance2(const Node& n, const Vec3& p) {
     d2 += d * d;
   }
   return d2;
+}
+
+// Unit normal used to prune by plane distance: |n.(p - a)| is a lower bound of the
+// distance to the triangle. Its direction error is ~eps / sin(angle at a); only
+// triangles with sin(angle) > 1e-4 get one (error < 1e-12 |p - a|, far below the
+// pruning slack), thinner ones get zero, which never prunes.
+Vec3 pruningNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a;
+  const Vec3 n = ab.cross(ac);
+  const double n2 = n.squaredNorm();
+  if (!(n2 > 1e-8 * ab.squaredNorm() * ac.squaredNorm())) return Vec3::Zero();
+  return n / std::sqrt(n2);
 }
 
 }  // namespace
@@ -156,8 +160,7 @@ int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int 
   return static_cast<int>(mid - items.begin());
 }
 
-int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth,
-                                   const std::vector<Vec3>& corners) {
+int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth) {
   const int index = static_cast<int>(nodes.size());
   nodes.emplace_back();
   Box box, cbox;
@@ -175,10 +178,9 @@ int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int
     nodes[index].count = count;
     for (int i = begin; i < end; ++i) {
       const int t = items[i].triangle;
-      const Vec3 *c = &corners[3 * t];
-      slotOf[t] = static_cast<int>(leafIds.size());
       leafIds.push_back(t);
-      tris.push_back({detail::slabBound(c[0], c[1], c[2]), detail::prepareTriangle(c[0], c[1], c[2])});
+      leafTris.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
+      leafPlane.push_back(pruningNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
     }
     return index;
   }
@@ -196,19 +198,19 @@ int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int
                               (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
                      });
   }
-  buildNode(items, begin, mid, depth + 1, corners);
-  const int right = buildNode(items, mid, end, depth + 1, corners);
+  buildNode(items, begin, mid, depth + 1);
+  const int right = buildNode(items, mid, end, depth + 1);
   nodes[index].first = right;
   nodes[index].count = 0;
   return index;
 }
 
-void TriangleIndex::Impl::build(std::vector<BuildItem>& items, const std::vector<Vec3>& corners) {
+void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
   nodes.reserve(2 * items.size() / kLeafSize + 2);
   leafIds.reserve(items.size());
-  tris.reserve(items.size());
-  slotOf.assign(items.size(), -1);
-  if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0, corners);
+  leafTris.reserve(items.size());
+  leafPlane.reserve(items.size());
+  if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
 }
 
 namespace {
@@ -225,9 +227,9 @@ struct Closest {
 
   Closest(const Vec3& query, double sceneScale) : p(query), slack(kSlackRel * (sceneScale + query.cwiseAbs().maxCoeff())) {}
 
-  void consider(const LeafTri& t, int id) {
+  void consider(const Vec3& a, const Vec3& b, const Vec3& c, int id) {
     Vec3 bary;
-    const Vec3 q = detail::closestOnPrepared(p, t.tri, &bary);
+    const Vec3 q = detail::closestOnTriangle(p, a, b, c, &bary);
     const double d2 = (p - q).squaredNorm();
     if (d2 < bestD2 || (d2 == bestD2 && id < bestId)) {
       bestD2 = d2;
@@ -238,9 +240,11 @@ struct Closest {
       bound = r * r;
     }
   }
-  // The triangle's slab bound (slab_bound.h) exceeds the best distance plus the slack: its
-  // computed distance is larger than the best, so it can neither win nor tie.
-  bool pruned(const LeafTri& t) const { return t.bound.lowerBound2(p) > bound; }
+  // |plane.(p - a)| bounds the distance to the triangle from below (zero plane: no bound).
+  bool prunedByPlane(const Vec3& plane, const Vec3& a) const {
+    const double h = plane.dot(p - a);
+    return h * h > bound;
+  }
   SurfacePoint answer() const {
     if (bestId == std::numeric_limits<int>::max()) return SurfacePoint();  // non-finite query or no triangle
     SurfacePoint out = best;
@@ -255,11 +259,7 @@ struct Closest {
 template <class Visit>
 void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const {
   if (nodes.empty()) return;
-  struct Pending {  // no initialisers: the stack is not zeroed on every query (2 KB)
-    int node;
-    double d2;
-  };
-  Pending stack[kStackSize];
+  std::array<std::pair<int, double>, kStackSize> stack;
   int top = 0;
   stack[top++] = {0, boxDistance2(nodes[0], p)};
   while (top > 0) {
@@ -286,63 +286,46 @@ void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& v
 
 SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
   Closest c(p, sceneScale);
-  const bool hinted = hint >= 0 && static_cast<size_t>(hint) < slotOf.size();
-  if (hinted) c.consider(tris[slotOf[hint]], hint);
+  const bool hinted = hint >= 0 && static_cast<size_t>(hint) * 3 < corners.size();
+  if (hinted) c.consider(corners[3 * hint], corners[3 * hint + 1], corners[3 * hint + 2], hint);
   traverse(p, c.bound, [&](const Node& node) {
-    // The hint makes the bound tight: most leaf triangles are pruned by their slab bound.
+    // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
     for (int i = node.first; i < node.first + node.count; ++i) {
       if (leafIds[i] == hint) continue;  // measured first
-      if (c.pruned(tris[i])) continue;
-      c.consider(tris[i], leafIds[i]);
+      if (c.prunedByPlane(leafPlane[i], leafTris[i][0])) continue;
+      c.consider(leafTris[i][0], leafTris[i][1], leafTris[i][2], leafIds[i]);
     }
   });
   return c.answer();
 }
 
-// exact: the triangles within radius with their distances (near()); otherwise every
-// triangle whose bound passes (nearBounds()), valued by the bound where it has one.
-void TriangleIndex::Impl::near(const Vec3& p, double radius, bool exact, std::vector<std::pair<double, int>>& out) const {
+void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
   out.clear();
   const double r2 = radius * radius;
   const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
   const double bound = (radius + slack) * (radius + slack);
   traverse(p, bound, [&](const Node& node) {
     for (int i = node.first; i < node.first + node.count; ++i) {
-      const LeafTri& t = tris[i];
-      const double l2 = t.bound.lowerBound2(p);
-      if (l2 > bound) continue;  // farther than radius + slack (slab_bound.h)
-      if (!exact && t.bound.bounded()) {
-        out.emplace_back(std::sqrt(l2), leafIds[i]);
-        continue;
-      }
+      const double h = leafPlane[i].dot(p - leafTris[i][0]);
+      if (h * h > bound) continue;
       Vec3 bary;
-      const double d2 = (p - detail::closestOnPrepared(p, t.tri, &bary)).squaredNorm();
-      if (d2 <= (exact ? r2 : bound)) out.emplace_back(std::sqrt(d2), leafIds[i]);
+      const double d2 = (p - detail::closestOnTriangle(p, leafTris[i][0], leafTris[i][1], leafTris[i][2], &bary)).squaredNorm();
+      if (d2 <= r2) out.emplace_back(std::sqrt(d2), leafIds[i]);
     }
   });
   std::sort(out.begin(), out.end());
 }
 
-// `first` (the likely answer) is measured before the list, so that the best distance is
-// tight when the list's bounds are compared with it; it may or may not be in the list.
 SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
-                                               double moved, int first) const {
+                                               double moved) const {
   Closest c(p, sceneScale);
   double cut = std::numeric_limits<double>::infinity();  // from[k] beyond this: no closer triangle follows
-  if (first >= 0 && static_cast<size_t>(first) < slotOf.size()) {
-    c.consider(tris[slotOf[first]], first);
-    cut = std::sqrt(c.bestD2) + moved + 2.0 * c.slack;
-  } else {
-    first = -1;
-  }
   for (int k = 0; k < count; ++k) {
     if (from && from[k] > cut) break;
     const int t = ids[k];
-    if (t == first) continue;
-    const LeafTri& tri = tris[slotOf[t]];
-    if (c.pruned(tri)) continue;
+    if (k > 0 && c.prunedByPlane(planes[t], corners[3 * t])) continue;
     const int before = c.bestId;
-    c.consider(tri, t);
+    c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
     if (c.bestId != before) cut = std::sqrt(c.bestD2) + moved + 2.0 * c.slack;
   }
   return c.answer();
@@ -350,7 +333,7 @@ SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, in
 
 TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<Impl>()) {
   const size_t n = soup.triangles.size();
-  std::vector<Vec3> corners(3 * n);
+  impl_->corners.resize(3 * n);
   std::vector<BuildItem> items(n);
   Box all;
   for (size_t t = 0; t < n; ++t) {
@@ -360,16 +343,21 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
       if (v < 0 || static_cast<size_t>(v) >= soup.positions.size())
         throw Error(Error::Kind::Runtime, "", "TriangleIndex: triangle " + std::to_string(t) + " indexes vertex " +
                                                   std::to_string(v) + " out of range");
-      corners[3 * t + k] = soup.positions[v];
+      impl_->corners[3 * t + k] = soup.positions[v];
       b.grow(soup.positions[v]);
     }
     items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
     all.grow(b);
   }
   normals_.resize(n);
-  for (size_t t = 0; t < n; ++t) normals_[t] = triangleNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]);
+  impl_->planes.resize(n);
+  for (size_t t = 0; t < n; ++t) {
+    const Vec3 *c = &impl_->corners[3 * t];
+    normals_[t] = triangleNormal(c[0], c[1], c[2]);
+    impl_->planes[t] = pruningNormal(c[0], c[1], c[2]);
+  }
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
-  impl_->build(items, corners);
+  impl_->build(items);
 }
 
 TriangleIndex::~TriangleIndex() = default;
@@ -379,17 +367,14 @@ TriangleIndex& TriangleIndex::operator=(TriangleIndex&&) noexcept = default;
 SurfacePoint TriangleIndex::closest(const Vec3& p) const { return impl_->query(p, -1); }
 SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl_->query(p, hint); }
 void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
-  impl_->near(p, radius, true, out);
-}
-void TriangleIndex::nearBounds(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
-  impl_->near(p, radius, false, out);
+  impl_->near(p, radius, out);
 }
 SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
-                                         double moved, int first) const {
-  return impl_->closestAmong(p, ids, count, from, moved, first);
+                                         double moved) const {
+  return impl_->closestAmong(p, ids, count, from, moved);
 }
 
-size_t TriangleIndex::size() const { return impl_->slotOf.size(); }
+size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }
 
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
   Vec3 local;

@@ -40,7 +40,7 @@ class SurfaceTracker {
   std::vector<Vec3> anchor_;          // where slot i's list was built
   std::vector<double> valid2_;        // squared distance from anchor within which the list is exact
   std::vector<int> triangles_;        // kCapacity per slot, nearest first
-  std::vector<double> distance_;      // lower bounds of their distances from the anchor, ascending
+  std::vector<double> distance_;      // their distances from the anchor
   std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
   std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
   std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()

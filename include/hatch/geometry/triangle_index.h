@@ -45,21 +45,13 @@ class TriangleIndex {
   // Every triangle at distance <= radius from p (measured as closest() measures it):
   // (distance, triangle) pairs in increasing order, replacing `out`'s contents.
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  // A cheaper superset of near(p, radius): (value, triangle) pairs in increasing order, where
-  // each value is at most the triangle's distance (a lower bound of it, the exact distance for
-  // thin triangles; rounding may add < 1e-11 x (|p| + |coordinates|)), holding every triangle
-  // within radius, and those beyond it whose lower bound is within it.
-  void nearBounds(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  // closest(p) over the listed triangles only (each pruned by a lower bound of its distance
-  // when that exceeds the best so far): bit for bit closest(p) whenever the list holds its
-  // triangle. An empty list (and no `first`) returns triangle -1. With `from` (ascending), from[k] - moved bounds
-  // the distance from p to ids[k] from below (from[k]: its distance from a point q, moved >= |p - q|),
+  // closest(p) over the listed triangles only (ids[0] measured first, the others pruned
+  // by plane distance): bit for bit closest(p) whenever the list holds its triangle.
+  // An empty list returns triangle -1. With `from` (ascending), from[k] - moved bounds the
+  // distance from p to ids[k] from below (from[k]: its distance from a point q, moved >= |p - q|),
   // and the list is cut where that exceeds the best distance (plus a rounding slack).
-  // `first` (any triangle index, e.g. last step's answer; ignored if < 0 or out of range) is
-  // measured before the list, in it or not: the answer is the same, found with less work
-  // when `first` is near it.
   SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from = nullptr,
-                            double moved = 0.0, int first = -1) const;
+                            double moved = 0.0) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
   Vec3 normal(int t) const {
