@@ -1,7 +1,7 @@
 #pragma once
 // Internal to the library (seeding, SPH solver, surface tracker): an allocator for large
 // arrays (megabytes at 20k particles, hundreds of MB at a million). On Linux, blocks of
-// 2 MB and more are 2 MB aligned, rounded up to whole 2 MB, and marked MADV_HUGEPAGE:
+// 512 KB and more are 2 MB aligned, rounded up to whole 2 MB, and marked MADV_HUGEPAGE:
 // touching fresh 4 KB pages cost about 6 ns per byte on the benchmark VM (1.5 s per
 // 256 MB, page faults; ~12 us a fault), transparent huge pages 0.06 s. Contents and
 // results are unaffected.
@@ -23,12 +23,14 @@ namespace hatch::detail {
 // region's barrier can cost a scheduler slice (ms), more than small loops take.
 inline constexpr long kMinParallel = 32768;
 
-// Blocks of 2 MB and more start a "colour" of 64 to 4032 bytes past a 2 MB boundary, a
+// Blocks of 512 KB and more (where one huge-page fault is cheaper than the 4 KB ones)
+// start a "colour" of 64 to 4032 bytes past a 2 MB boundary, a
 // different one for each block (its start is kept just before it): arrays read side by
 // side at the same index then fall in different cache sets, not all in one.
+inline constexpr std::size_t kBigBlock = std::size_t(512) << 10;
 inline void* bigAllocate(std::size_t bytes) {
   constexpr std::size_t kHuge = std::size_t(2) << 20, kLine = 64, kColours = 63;
-  if (bytes < kHuge) return std::malloc(bytes ? bytes : 1);
+  if (bytes < kBigBlock) return std::malloc(bytes ? bytes : 1);
   static std::atomic<unsigned> next{0};
   const std::size_t colour = kLine * (1 + next.fetch_add(1, std::memory_order_relaxed) * 29 % kColours);
   const std::size_t rounded = (bytes + colour + kHuge - 1) / kHuge * kHuge;
@@ -43,7 +45,7 @@ inline void* bigAllocate(std::size_t bytes) {
 }
 inline void bigFree(void* p, std::size_t bytes) noexcept {
   if (!p) return;
-  if (bytes < (std::size_t(2) << 20)) return std::free(p);
+  if (bytes < kBigBlock) return std::free(p);
   char* base;
   std::memcpy(&base, static_cast<char*>(p) - sizeof(char*), sizeof(char*));
   std::free(base);

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "hatch/core/big_buffer.h"
 #include "hatch/geometry/triangle_index.h"
 
 namespace hatch {
@@ -37,10 +38,11 @@ class SurfaceTracker {
 
   const TriangleIndex& surface_;
   double reach_;
-  std::vector<Vec3> anchor_;          // where slot i's list was built
-  std::vector<double> valid2_;        // squared distance from anchor within which the list is exact
-  std::vector<int> triangles_;        // kCapacity per slot, nearest first
-  std::vector<double> distance_;      // their distances from the anchor
+  // (huge-page arrays: big_buffer.h)
+  detail::BigVector<Vec3> anchor_;      // where slot i's list was built
+  detail::BigVector<double> valid2_;    // squared distance from anchor within which the list is exact
+  detail::BigVector<int> triangles_;    // kCapacity per slot, nearest first
+  detail::BigVector<double> distance_;  // their distances from the anchor
   std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
   std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
   std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()
