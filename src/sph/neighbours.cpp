@@ -271,14 +271,16 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
   const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
-  std::vector<std::uint64_t> code(n);
+  std::vector<std::pair<std::uint64_t, int>> keyed(n);  // (key, index): distinct, so any sort is stable
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec3 u = (points[i] - lo) / extent * 2097151.0;
-    code[i] = hilbertKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
-                        static_cast<std::uint64_t>(u.z()));
+    keyed[i] = {hilbertKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
+                           static_cast<std::uint64_t>(u.z())),
+                static_cast<int>(i)};
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return code[a] < code[b]; });
+  std::sort(keyed.begin(), keyed.end());
+  for (long k = 0; k < n; ++k) order[k] = keyed[k].second;
   return order;
 }
 

@@ -94,8 +94,11 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   s.position.resize(n);
   s.velocity.assign(n, Vec3::Zero());
   s.mass.resize(n);
+  s.triangle.assign(n, -1);  // the seeder's triangles: hints for the first collision (answers do not depend on them)
+  const bool seeded = p.triangle.size() == static_cast<size_t>(n);
   double area = 0.0;
   for (long k = 0; k < n; ++k) {
+    if (seeded) s.triangle[k] = p.triangle[order[k]];
     s.position[k] = p.position[order[k]];
     if (!p.velocity.empty()) s.velocity[k] = p.velocity[order[k]];
     s.mass[k] = params.rho0 * p.mass[order[k]];  // seeding gives mass for rho0 = 1
