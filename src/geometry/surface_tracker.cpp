@@ -48,7 +48,8 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
       // dist(p, T) >= dist(anchor, T) - |p - anchor|: far list entries need no measuring.
       const double moved = std::sqrt(moved2) + kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
       answers_[i] += 1;
-      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved);
+      // Last time's triangle first: usually the answer, so the rest is cut or pruned at once.
+      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved, hint);
     }
     hint = list[0];  // last time's nearest triangle
   }

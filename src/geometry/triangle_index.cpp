@@ -86,7 +86,8 @@ struct TriangleIndex::Impl {
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved) const;
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved,
+                            int first) const;
 };
 
 namespace {
@@ -317,13 +318,17 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
 }
 
 SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
-                                               double moved) const {
+                                               double moved, int first) const {
   Closest c(p, sceneScale);
-  double cut = std::numeric_limits<double>::infinity();  // from[k] beyond this: no closer triangle follows
+  const bool hinted = first >= 0 && static_cast<size_t>(first) * 3 < corners.size();
+  if (hinted) c.consider(corners[3 * first], corners[3 * first + 1], corners[3 * first + 2], first);
+  // from[k] beyond this: no closer triangle follows.
+  double cut = hinted ? std::sqrt(c.bestD2) + moved + 2.0 * c.slack : std::numeric_limits<double>::infinity();
   for (int k = 0; k < count; ++k) {
     if (from && from[k] > cut) break;
     const int t = ids[k];
-    if (k > 0 && c.prunedByPlane(planes[t], corners[3 * t])) continue;
+    if (t == first) continue;  // measured first
+    if ((hinted || k > 0) && c.prunedByPlane(planes[t], corners[3 * t])) continue;
     const int before = c.bestId;
     c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
     if (c.bestId != before) cut = std::sqrt(c.bestD2) + moved + 2.0 * c.slack;
@@ -370,8 +375,8 @@ void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<dou
   impl_->near(p, radius, out);
 }
 SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
-                                         double moved) const {
-  return impl_->closestAmong(p, ids, count, from, moved);
+                                         double moved, int first) const {
+  return impl_->closestAmong(p, ids, count, from, moved, first);
 }
 
 size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }

@@ -72,6 +72,11 @@ TEST(TriangleIndexNear, ClosestAmongAListHoldingTheAnswerIsTheAnswer) {
     for (const auto& [d, t] : found) ids.push_back(t);
     std::shuffle(ids.begin(), ids.end(), rng);  // order must not matter
     ASSERT_TRUE(same(index.closestAmong(p, ids.data(), static_cast<int>(ids.size())), want)) << "query " << q;
+    // Measured first: the answer, a listed triangle, any other one, or none at all.
+    const int nt = static_cast<int>(s.triangles.size());
+    for (int first : {want.triangle, ids[q % ids.size()], (want.triangle + 1 + q) % nt, -1})
+      ASSERT_TRUE(same(index.closestAmong(p, ids.data(), static_cast<int>(ids.size()), nullptr, 0.0, first), want))
+          << "query " << q << ", first " << first;
   }
   EXPECT_EQ(index.closestAmong(Vec3::Zero(), nullptr, 0).triangle, -1);
 }
@@ -94,7 +99,10 @@ TEST(SurfaceTracker, AgreesWithTheIndexOnWalkingPointsOverTheMeshSuite) {
         for (size_t i = 0; i < n; ++i) {
           pts[i] += stepRel * diag * Vec3(u(rng), u(rng), u(rng));
           const SurfacePoint want = index.closest(pts[i]);
-          const SurfacePoint got = tracker.closest(i, pts[i], step % 3 == 0 ? -1 : want.triangle);
+          // Hints: none, the answer, or another triangle (any hint must leave the answer unchanged).
+          const int nt = static_cast<int>(m.soup.triangles.size());
+          const int hint = step % 3 == 0 ? -1 : (step % 3 == 1 ? want.triangle : (want.triangle + 1 + static_cast<int>(i)) % nt);
+          const SurfacePoint got = tracker.closest(i, pts[i], hint);
           ++queries;
           if (!same(got, want) && ++mismatches <= 3)
             ADD_FAILURE() << m.name << " step " << step << " point " << i << ": tracker " << got.triangle << " d "

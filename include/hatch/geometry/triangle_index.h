@@ -45,13 +45,14 @@ class TriangleIndex {
   // Every triangle at distance <= radius from p (measured as closest() measures it):
   // (distance, triangle) pairs in increasing order, replacing `out`'s contents.
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  // closest(p) over the listed triangles only (ids[0] measured first, the others pruned
-  // by plane distance): bit for bit closest(p) whenever the list holds its triangle.
-  // An empty list returns triangle -1. With `from` (ascending), from[k] - moved bounds the
-  // distance from p to ids[k] from below (from[k]: its distance from a point q, moved >= |p - q|),
-  // and the list is cut where that exceeds the best distance (plus a rounding slack).
+  // closest(p) over the listed triangles, and `first` when given (>= 0; measured first, else
+  // ids[0]; the others pruned by plane distance): bit for bit closest(p) whenever they hold
+  // its triangle. Nothing to measure returns triangle -1. With `from` (ascending), from[k] -
+  // moved bounds the distance from p to ids[k] from below (from[k]: its distance from a point
+  // q, moved >= |p - q|), and the list is cut where that exceeds the best distance (plus a
+  // rounding slack).
   SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from = nullptr,
-                            double moved = 0.0) const;
+                            double moved = 0.0, int first = -1) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
   Vec3 normal(int t) const {
