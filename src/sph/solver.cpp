@@ -122,6 +122,7 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   collide(s, *tracker);
   pairs.slotOf = pairSlots(s.position, kBlockSpan * kernel.h());  // compact blocks for the pair loops
   equationOfState(s, report.soundSpeed, params.rho0);
+  out = std::move(p);  // its arrays (already touched) receive the results: no fresh pages
 }
 
 void SphSolver::Impl::chooseTimeStep() {
