@@ -15,28 +15,14 @@
 #include <Eigen/Geometry>
 
 #include "hatch/core/error.h"
+#include "brute_force.h"
 #include "support/mesh_suite.h"
 
 namespace hatch {
 namespace {
 
-struct Brute {
-  int triangle = -1;
-  Vec3 position = Vec3::Zero();
-  double d2 = std::numeric_limits<double>::infinity();
-};
-
-// The reference: every triangle, lexicographic minimum of (squared distance, index).
-Brute bruteClosest(const TriangleSoup& s, const Vec3& p) {
-  Brute best;
-  for (size_t t = 0; t < s.triangles.size(); ++t) {
-    const Tri& f = s.triangles[t];
-    const Vec3 q = closestPointOnTriangle(p, s.positions[f[0]], s.positions[f[1]], s.positions[f[2]]);
-    const double d2 = (p - q).squaredNorm();
-    if (d2 < best.d2) best = {static_cast<int>(t), q, d2};
-  }
-  return best;
-}
+using test::Brute;
+using test::bruteClosest;
 
 Bounds boundsOf(const TriangleSoup& s) {
   Bounds b{s.positions[0], s.positions[0]};
