@@ -88,6 +88,8 @@ struct TriangleIndex::Impl {
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
   SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved,
                             int first) const;
+  template <class Query>
+  bool measure(Query& c, int t) const;  // c.consider(triangle t) if t is one; whether it was
 };
 
 namespace {
@@ -257,6 +259,13 @@ struct Closest {
 
 }  // namespace
 
+template <class Query>
+bool TriangleIndex::Impl::measure(Query& c, int t) const {
+  if (t < 0 || static_cast<size_t>(t) * 3 >= corners.size()) return false;
+  c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
+  return true;
+}
+
 template <class Visit>
 void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const {
   if (nodes.empty()) return;
@@ -287,8 +296,7 @@ void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& v
 
 SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
   Closest c(p, sceneScale);
-  const bool hinted = hint >= 0 && static_cast<size_t>(hint) * 3 < corners.size();
-  if (hinted) c.consider(corners[3 * hint], corners[3 * hint + 1], corners[3 * hint + 2], hint);
+  measure(c, hint);
   traverse(p, c.bound, [&](const Node& node) {
     // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
     for (int i = node.first; i < node.first + node.count; ++i) {
@@ -320,18 +328,18 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
 SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
                                                double moved, int first) const {
   Closest c(p, sceneScale);
-  const bool hinted = first >= 0 && static_cast<size_t>(first) * 3 < corners.size();
-  if (hinted) c.consider(corners[3 * first], corners[3 * first + 1], corners[3 * first + 2], first);
   // from[k] beyond this: no closer triangle follows.
-  double cut = hinted ? std::sqrt(c.bestD2) + moved + 2.0 * c.slack : std::numeric_limits<double>::infinity();
+  auto cutAfterBest = [&] { return std::sqrt(c.bestD2) + moved + 2.0 * c.slack; };
+  const bool hinted = measure(c, first);
+  double cut = hinted ? cutAfterBest() : std::numeric_limits<double>::infinity();
   for (int k = 0; k < count; ++k) {
     if (from && from[k] > cut) break;
     const int t = ids[k];
     if (t == first) continue;  // measured first
     if ((hinted || k > 0) && c.prunedByPlane(planes[t], corners[3 * t])) continue;
     const int before = c.bestId;
-    c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
-    if (c.bestId != before) cut = std::sqrt(c.bestD2) + moved + 2.0 * c.slack;
+    c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);  // listed: a valid index
+    if (c.bestId != before) cut = cutAfterBest();
   }
   return c.answer();
 }

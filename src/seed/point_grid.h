@@ -14,6 +14,7 @@
 #include "hatch/core/types.h"
 #include "hatch/core/big_buffer.h"
 #include "hatch/geometry/morton.h"
+#include "seed_internal.h"  // kMinParallel
 
 namespace hatch::detail {
 

@@ -9,6 +9,10 @@
 
 namespace hatch::detail {
 
+// Loops over fewer items run on one thread: on a busy 2-core machine every parallel
+// region's barrier can cost a scheduler slice (ms), more than small loops take.
+inline constexpr long kMinParallel = 32768;
+
 // loopRefine on an already prepared control mesh (loopControlMesh). `openSubdivOnly`:
 // every level through OpenSubdiv's PrimvarRefiner, never the hand-built smooth last
 // level (the tests check that both give the same mesh, bit for bit).

@@ -4,7 +4,7 @@
 // sums over its own neighbour list and writes only its own slot.
 //
 // Speed: the pair terms are computed in single precision by the loops of pair_terms.h
-// (8-wide vectors with AVX2), on quantities scaled to order 1; the sums come back in
+// (8-wide vectors with AVX2 or AVX-512VL), on quantities scaled to order 1; the sums come back in
 // double and get their dimensional factors and the tangent-plane projection here.
 
 #include <algorithm>
@@ -20,7 +20,7 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
   const double c2 = soundSpeed * soundSpeed;
   s.pressure.resize(n);
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) s.pressure[i] = c2 * (s.density[i] - rho0);  // eq. (4)
+  for (long i = 0; i < n; ++i) s.pressure[i] = pressureOf(s.density[i], c2, rho0);
 }
 
 namespace {

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <numeric>
 
 #include <nanoflann.hpp>
 #include <omp.h>
@@ -266,7 +265,6 @@ void concatenate(const std::vector<BlockWork>& work, Growing BlockWork::*part, d
 std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
   const long n = static_cast<long>(points.size());
   std::vector<int> order(n);
-  std::iota(order.begin(), order.end(), 0);
   if (n == 0) return order;
   Vec3 lo = points[0], hi = points[0];
   for (const Vec3& p : points) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }

@@ -197,7 +197,7 @@ void SphSolver::Impl::afterCollision() {
   long bad = 0;
 #pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi, far2) reduction(+ : bad)
   for (long i = 0; i < n; ++i) {
-    s.pressure[i] = c2 * (s.density[i] - rho0);  // eq. (4)
+    s.pressure[i] = pressureOf(s.density[i], c2, rho0);  // eq. (4)
     const double ratio = s.density[i] * invRho0;
     if (std::isfinite(ratio)) {
       lo = std::min(lo, ratio);

@@ -70,7 +70,8 @@ struct FluidState {
   size_t size() const { return position.size(); }
 };
 
-// Eq. (4): p_i = c^2 (rho_i - rho0).
+// Eq. (4): p_i = c^2 (rho_i - rho0), for one particle (c2 = c^2) and for all.
+inline double pressureOf(double rho, double c2, double rho0) { return c2 * (rho - rho0); }
 void equationOfState(FluidState& s, double soundSpeed, double rho0);
 
 // Workspace of the pair loops (pair_terms.h): the particles scaled to single precision

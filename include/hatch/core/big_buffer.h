@@ -19,10 +19,6 @@
 
 namespace hatch::detail {
 
-// Loops over fewer items run on one thread: on a busy 2-core machine every parallel
-// region's barrier can cost a scheduler slice (ms), more than small loops take.
-inline constexpr long kMinParallel = 32768;
-
 // Blocks of 512 KB and more (where one huge-page fault is cheaper than the 4 KB ones)
 // start a "colour" of 64 to 4032 bytes past a 2 MB boundary, a
 // different one for each block (its start is kept just before it): arrays read side by
