@@ -84,17 +84,24 @@ SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
     list[m] = found[m].second;
     distance_[i * kCapacity + m] = found[m].first;
   }
-  const double d0 = k > 0 ? found[0].first : 0.0;
-  const double delta = 0.5 * (r - d0) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
-  if (k == 0 || !(delta >= kMinUsefulReach * reach_)) {
+  if (k == 0) {  // nothing near (a far or non-finite point)
+    count_[i] = 0;
+    return surface_.closest(p, hint);
+  }
+  const double delta = 0.5 * (r - found[0].first) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);
+  if (delta >= kMinUsefulReach * reach_) {
+    count_[i] = static_cast<std::uint8_t>(k);
+    anchor_[i] = p;
+    valid2_[i] = delta * delta;
+  } else {
     count_[i] = 0;  // too many triangles close by: the BVH is cheaper here for a while
     backoff_[i] = kBackoff;
-    return k > 0 ? surface_.closestAmong(p, list, static_cast<int>(k)) : surface_.closest(p, hint);
   }
-  count_[i] = static_cast<std::uint8_t>(k);
-  anchor_[i] = p;
-  valid2_[i] = delta * delta;
-  return surface_.closestAmong(p, list, static_cast<int>(k));
+  // near() measured them all: the answer is among those at the least distance (only a
+  // tie of distances, not of squared distances, leaves more than one to measure again).
+  int ties = 1;
+  while (static_cast<size_t>(ties) < k && found[ties].first == found[0].first) ++ties;
+  return surface_.closestAmong(p, list, ties);
 }
 
 long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }

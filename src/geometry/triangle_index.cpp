@@ -67,20 +67,30 @@ Vec3 triangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
   return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
 }
 
+// A ball holding triangle (a, b, c): centred on the centroid, its radius the farthest
+// corner's distance rounded up (by far more than the rounding of either distance).
+Eigen::Vector4d enclosingBall(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 m = (a + b + c) / 3.0;
+  const double r = std::sqrt(std::max({(a - m).squaredNorm(), (b - m).squaredNorm(), (c - m).squaredNorm()}));
+  return Eigen::Vector4d(m.x(), m.y(), m.z(), r * (1.0 + 1e-12) + 1e-300);
+}
+
 }  // namespace
 
 struct TriangleIndex::Impl {
-  std::vector<Vec3> corners;   // 3 per input triangle, input order (for normal())
+  std::vector<Vec3> corners;   // 3 per input triangle, input order (during the build only)
   std::vector<Node> nodes;
   std::vector<std::array<Vec3, 3>> leafTris;  // corners in leaf order
   std::vector<int> leafIds;                   // input triangle index in leaf order
   std::vector<Vec3> leafPlane;  // unit normal per leaf triangle, zero where too thin to prune with
+  std::vector<Eigen::Vector4d> leafBall;  // per leaf triangle: a ball holding it (centre, radius)
+  std::vector<Vec3> leafNormal;  // normal(t) in leaf order (SurfacePoint::normal)
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
   void build(std::vector<BuildItem>& items);
   int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth);
   int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
-  std::vector<Vec3> planes;     // pruningNormal per input triangle (for closestAmong)
+  std::vector<int> slotOf;      // per input triangle: its place in leaf order (leafTris, leafPlane)
 
   template <class Visit>
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
@@ -181,9 +191,12 @@ int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int
     nodes[index].count = count;
     for (int i = begin; i < end; ++i) {
       const int t = items[i].triangle;
+      slotOf[t] = static_cast<int>(leafIds.size());
       leafIds.push_back(t);
       leafTris.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
       leafPlane.push_back(pruningNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
+      leafBall.push_back(enclosingBall(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
+      leafNormal.push_back(triangleNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
     }
     return index;
   }
@@ -213,7 +226,11 @@ void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
   leafIds.reserve(items.size());
   leafTris.reserve(items.size());
   leafPlane.reserve(items.size());
+  leafBall.reserve(items.size());
+  leafNormal.reserve(items.size());
+  slotOf.assign(items.size(), -1);
   if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
+  corners = std::vector<Vec3>();  // leafTris holds them now
 }
 
 namespace {
@@ -223,20 +240,25 @@ namespace {
 struct Closest {
   Vec3 p;
   double slack;
+  const Vec3* normals;  // per leaf slot
   SurfacePoint best;
   double bestD2 = std::numeric_limits<double>::infinity();
   int bestId = std::numeric_limits<int>::max();
+  int bestSlot = -1;
   double bound = std::numeric_limits<double>::infinity();  // (sqrt(bestD2) + slack)^2
 
-  Closest(const Vec3& query, double sceneScale) : p(query), slack(kSlackRel * (sceneScale + query.cwiseAbs().maxCoeff())) {}
+  Closest(const Vec3& query, double sceneScale, const Vec3* leafNormals)
+      : p(query), slack(kSlackRel * (sceneScale + query.cwiseAbs().maxCoeff())), normals(leafNormals) {}
 
-  void consider(const Vec3& a, const Vec3& b, const Vec3& c, int id) {
+  // Triangle `id`, corners `tri`, at leaf slot `slot`.
+  void consider(const std::array<Vec3, 3>& tri, int id, int slot) {
     Vec3 bary;
-    const Vec3 q = detail::closestOnTriangle(p, a, b, c, &bary);
+    const Vec3 q = detail::closestOnTriangle(p, tri[0], tri[1], tri[2], &bary);
     const double d2 = (p - q).squaredNorm();
     if (d2 < bestD2 || (d2 == bestD2 && id < bestId)) {
       bestD2 = d2;
       bestId = id;
+      bestSlot = slot;
       best.position = q;
       best.barycentric = bary;
       const double r = std::sqrt(d2) + slack;
@@ -252,6 +274,7 @@ struct Closest {
     if (bestId == std::numeric_limits<int>::max()) return SurfacePoint();  // non-finite query or no triangle
     SurfacePoint out = best;
     out.triangle = bestId;
+    out.normal = normals[bestSlot];
     out.distance = std::sqrt(bestD2);
     return out;
   }
@@ -261,8 +284,8 @@ struct Closest {
 
 template <class Query>
 bool TriangleIndex::Impl::measure(Query& c, int t) const {
-  if (t < 0 || static_cast<size_t>(t) * 3 >= corners.size()) return false;
-  c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);
+  if (t < 0 || static_cast<size_t>(t) >= slotOf.size()) return false;
+  c.consider(leafTris[slotOf[t]], t, slotOf[t]);
   return true;
 }
 
@@ -295,14 +318,14 @@ void TriangleIndex::Impl::traverse(const Vec3& p, const double& bound, Visit&& v
 }
 
 SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
-  Closest c(p, sceneScale);
+  Closest c(p, sceneScale, leafNormal.data());
   measure(c, hint);
   traverse(p, c.bound, [&](const Node& node) {
     // The hint makes the bound tight: most leaf triangles are pruned by plane distance.
     for (int i = node.first; i < node.first + node.count; ++i) {
       if (leafIds[i] == hint) continue;  // measured first
       if (c.prunedByPlane(leafPlane[i], leafTris[i][0])) continue;
-      c.consider(leafTris[i][0], leafTris[i][1], leafTris[i][2], leafIds[i]);
+      c.consider(leafTris[i], leafIds[i], i);
     }
   });
   return c.answer();
@@ -313,8 +336,13 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
   const double r2 = radius * radius;
   const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
   const double bound = (radius + slack) * (radius + slack);
+  const double reach = radius + slack;
   traverse(p, bound, [&](const Node& node) {
     for (int i = node.first; i < node.first + node.count; ++i) {
+      // Pruned when the triangle's ball, or its plane, is farther than the radius.
+      const Eigen::Vector4d& ball = leafBall[i];
+      const double far = reach + ball[3];
+      if ((p - ball.head<3>()).squaredNorm() > far * far) continue;
       const double h = leafPlane[i].dot(p - leafTris[i][0]);
       if (h * h > bound) continue;
       Vec3 bary;
@@ -327,7 +355,7 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
 
 SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
                                                double moved, int first) const {
-  Closest c(p, sceneScale);
+  Closest c(p, sceneScale, leafNormal.data());
   // from[k] beyond this: no closer triangle follows.
   auto cutAfterBest = [&] { return std::sqrt(c.bestD2) + moved + 2.0 * c.slack; };
   const bool hinted = measure(c, first);
@@ -336,9 +364,11 @@ SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, in
     if (from && from[k] > cut) break;
     const int t = ids[k];
     if (t == first) continue;  // measured first
-    if ((hinted || k > 0) && c.prunedByPlane(planes[t], corners[3 * t])) continue;
+    const int slot = slotOf[t];  // listed: a valid index
+    const std::array<Vec3, 3>& tri = leafTris[slot];
+    if ((hinted || k > 0) && c.prunedByPlane(leafPlane[slot], tri[0])) continue;
     const int before = c.bestId;
-    c.consider(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2], t);  // listed: a valid index
+    c.consider(tri, t, slot);
     if (c.bestId != before) cut = cutAfterBest();
   }
   return c.answer();
@@ -363,11 +393,9 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     all.grow(b);
   }
   normals_.resize(n);
-  impl_->planes.resize(n);
   for (size_t t = 0; t < n; ++t) {
     const Vec3 *c = &impl_->corners[3 * t];
     normals_[t] = triangleNormal(c[0], c[1], c[2]);
-    impl_->planes[t] = pruningNormal(c[0], c[1], c[2]);
   }
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
@@ -387,7 +415,7 @@ SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int coun
   return impl_->closestAmong(p, ids, count, from, moved, first);
 }
 
-size_t TriangleIndex::size() const { return impl_->corners.size() / 3; }
+size_t TriangleIndex::size() const { return impl_->slotOf.size(); }
 
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
   Vec3 local;

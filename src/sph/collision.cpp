@@ -18,8 +18,7 @@ void collide(FluidState& s, SurfaceTracker& surface) {
     if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
     s.position[i] = hit.position;
     s.triangle[i] = hit.triangle;
-    const Vec3 nT = surface.index().normal(hit.triangle);
-    if (nT.squaredNorm() > 0.5) s.normal[i] = nT;  // degenerate triangle: keep the previous normal
+    if (hit.normal.squaredNorm() > 0.5) s.normal[i] = hit.normal;  // degenerate triangle: keep the previous normal
     const Vec3& ni = s.normal[i];
     s.velocity[i] -= s.velocity[i].dot(ni) * ni;
   }

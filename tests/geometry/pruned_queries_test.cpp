@@ -20,8 +20,10 @@ namespace {
 using test::bruteClosest;
 using Ref = test::Brute;
 
-bool matches(const SurfacePoint& got, const Ref& want) {
-  return got.triangle == want.triangle && got.position == want.position && got.distance == std::sqrt(want.d2);
+// The brute-force answer, and the normal of its triangle.
+bool matches(const SurfacePoint& got, const Ref& want, const TriangleIndex& index) {
+  return got.triangle == want.triangle && got.position == want.position && got.distance == std::sqrt(want.d2) &&
+         got.normal == index.normal(want.triangle);
 }
 
 Vec3 randomUnit(std::mt19937& rng) {
@@ -110,7 +112,7 @@ TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
       const Vec3& p = pts[q];
       const Ref want = bruteClosest(m.soup, p, &d2s);
       auto check = [&](const SurfacePoint& got, const char* what) {
-        if (!matches(got, want) && ++mismatches <= 5)
+        if (!matches(got, want, index) && ++mismatches <= 5)
           ADD_FAILURE() << m.name << " point " << q << " " << what << ": got " << got.triangle << " d " << got.distance
                         << ", brute " << want.triangle << " d " << std::sqrt(want.d2);
       };
@@ -179,7 +181,7 @@ TEST(PrunedQueries, TrackerAgreesWithBruteForce) {
         const Ref want = bruteClosest(m.soup, pts[i]);
         const SurfacePoint got = tracker.closest(i, pts[i], hint[i]);
         hint[i] = got.triangle;
-        if (!matches(got, want) && ++mismatches <= 3)
+        if (!matches(got, want, index) && ++mismatches <= 3)
           ADD_FAILURE() << m.name << " step " << step << " point " << i << ": tracker " << got.triangle << ", brute "
                         << want.triangle;
         if (step % 3 == 1) pts[i] = want.position;

@@ -16,6 +16,7 @@ struct SurfacePoint {
   int triangle = -1;             // index into soup.triangles
   Vec3 barycentric = Vec3::Zero();
   double distance = 0.0;         // |query - position|
+  Vec3 normal = Vec3::Zero();    // TriangleIndex::normal(triangle), read where the triangle was
 };
 
 // Closest point to p on triangle (a, b, c): Ericson, Real-Time Collision Detection 5.1.5.
@@ -63,7 +64,7 @@ class TriangleIndex {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::vector<Vec3> normals_;  // normal(t), computed once (inline: the solver asks per particle per step)
+  std::vector<Vec3> normals_;  // normal(t), computed once
 };
 
 }  // namespace hatch
