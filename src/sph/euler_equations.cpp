@@ -38,8 +38,17 @@ long slotCount(const PairWorkspace& ws, long n) {
   return (used + kPairBlock - 1) / kPairBlock * kPairBlock;
 }
 
-// Velocities in units of c and densities in units of rho0 (the XSPH pass needs only these);
-// the padding is at rest with rho = rho0.
+// Particle i's velocity in units of c and density in units of rho0 (all the XSPH pass
+// needs besides the positions).
+inline void scaleVelocity(const FluidState& s, long i, double c, double rho0, PairWorkspace& ws) {
+  const long j = slotOf(ws, i);
+  ws.vx[j] = static_cast<float>(s.velocity[i].x() / c);
+  ws.vy[j] = static_cast<float>(s.velocity[i].y() / c);
+  ws.vz[j] = static_cast<float>(s.velocity[i].z() / c);
+  ws.rho[j] = static_cast<float>(s.density[i] / rho0);
+}
+
+// Every particle's, the padding at rest with rho = rho0.
 void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size()), slots = slotCount(ws, n);
   if (static_cast<long>(ws.rho.size()) != slots) {  // padding values set once: they never change
@@ -47,13 +56,7 @@ void scaleVelocities(const FluidState& s, double c, double rho0, PairWorkspace& 
     ws.rho.assign(slots, 1.0f);
   }
 #pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    const long j = slotOf(ws, i);
-    ws.vx[j] = static_cast<float>(s.velocity[i].x() / c);
-    ws.vy[j] = static_cast<float>(s.velocity[i].y() / c);
-    ws.vz[j] = static_cast<float>(s.velocity[i].z() / c);
-    ws.rho[j] = static_cast<float>(s.density[i] / rho0);
-  }
+  for (long i = 0; i < n; ++i) scaleVelocity(s, i, c, rho0, ws);
 }
 
 // Everything the pair loops read, scaled as pair_terms_api.h says; the padding is massless
@@ -140,13 +143,28 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   }
 }
 
+void eulerUpdate(FluidState& s, double dt, const std::vector<double>& drhoDt, const std::vector<Vec3>& accel,
+                 double c, double rho0, PairWorkspace& ws) {
+  const long n = static_cast<long>(s.size());
+  const bool scale = static_cast<long>(ws.rho.size()) == slotCount(ws, n);  // eulerRates set it up
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    s.density[i] += dt * drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
+    s.velocity[i] += dt * accel[i];  // eq. (6)
+    if (scale) scaleVelocity(s, i, c, rho0, ws);
+  }
+  ws.velocitiesScaled = scale;
+}
+
 void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
                     PairWorkspace& ws, const pairs::PairLoops* copy) {
   const long n = static_cast<long>(s.size());
+  const bool scaled = ws.velocitiesScaled;
+  ws.velocitiesScaled = false;
   if (eps == 0.0 || n == 0) return;
   ws.sums.resize(4 * n);
   const double h = kernel.h();
-  scaleVelocities(s, c, rho0, ws);
+  if (!scaled) scaleVelocities(s, c, rho0, ws);
   const bool kept = ws.weightsReady && ws.weights.size() == nb.block.size() * kPairBlock;
   const pairs::PairSources src = view(ws, nb, h, kept);
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();

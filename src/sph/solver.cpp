@@ -246,7 +246,6 @@ SphSolver::~SphSolver() = default;
 void SphSolver::step() {
   Impl& m = *impl_;
   FluidState& s = m.s;
-  const long n = static_cast<long>(s.size());
   const double dt = m.report.dt;
   m.report.steps += 1;
   m.dirty = true;
@@ -256,11 +255,7 @@ void SphSolver::step() {
   auto t0 = Clock::now();
   const double c = m.report.soundSpeed, rho0 = m.params.rho0;
   eulerRates(s, m.neighbours, m.kernel, m.gravity, c, rho0, m.drhoDt, m.accel, m.pairs);
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    s.density[i] += dt * m.drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt
-    s.velocity[i] += dt * m.accel[i];  // eq. (6)
-  }
+  eulerUpdate(s, dt, m.drhoDt, m.accel, c, rho0, m.pairs);
   xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
   m.advect();  // x += v dt, and the checks before collision
   m.report.seconds_forces += secondsSince(t0);

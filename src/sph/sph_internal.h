@@ -84,6 +84,7 @@ struct PairWorkspace {  // (huge-page arrays: big_buffer.h)
   detail::BigVector<double> sums;
   detail::BigVector<float> weights;  // m_j W_ij per block entry and lane, from eulerRates for xsphCorrection
   bool weightsReady = false;   // weights hold this list's and these positions' values
+  bool velocitiesScaled = false;  // vx, vy, vz, rho hold the state's (eulerUpdate), for xsphCorrection
 };
 
 // Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t
@@ -92,6 +93,11 @@ struct PairWorkspace {  // (huge-page arrays: big_buffer.h)
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity, double c,
                 double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
                 const pairs::PairLoops* loops = nullptr);
+
+// Explicit Euler for eqs. (3) and (6): rho += dt drho/dt, v += dt a; the XSPH pass's scaled
+// velocities and densities are written on the way (after eulerRates on the same `ws`).
+void eulerUpdate(FluidState& s, double dt, const std::vector<double>& drhoDt, const std::vector<Vec3>& accel,
+                 double c, double rho0, PairWorkspace& ws);
 
 // XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, on the positions
 // eulerRates left in `ws` (unchanged since) and the updated velocities and densities;
