@@ -417,6 +417,18 @@ SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int coun
 
 size_t TriangleIndex::size() const { return impl_->slotOf.size(); }
 
+void TriangleIndex::prefetch(int t) const {
+  const Impl& m = *impl_;
+  if (t < 0 || static_cast<size_t>(t) >= m.slotOf.size()) return;
+  const int slot = m.slotOf[t];
+  const char* tri = reinterpret_cast<const char*>(&m.leafTris[slot]);  // 72 bytes: up to three lines
+  __builtin_prefetch(tri);
+  __builtin_prefetch(tri + 36);
+  __builtin_prefetch(tri + sizeof(m.leafTris[slot]) - 1);
+  __builtin_prefetch(&m.leafPlane[slot]);
+  __builtin_prefetch(&m.leafNormal[slot]);
+}
+
 Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, Vec3* bary) {
   Vec3 local;
   const Vec3 q = detail::closestOnTriangle(p, a, b, c, &local);

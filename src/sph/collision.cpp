@@ -8,12 +8,17 @@
 
 namespace hatch {
 
+namespace {
+constexpr long kAhead = 8;  // particles (measured: 4 to 32 alike)
+}
+
 void collide(FluidState& s, SurfaceTracker& surface) {
   const long n = static_cast<long>(s.size());
   s.normal.resize(n, Vec3::Zero());
   s.triangle.resize(n, -1);
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) {
+    if (i + kAhead < n) surface.index().prefetch(s.triangle[i + kAhead]);  // the triangle a few particles on
     const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
     if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
     s.position[i] = hit.position;

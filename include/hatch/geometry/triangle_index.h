@@ -60,6 +60,8 @@ class TriangleIndex {
     return t >= 0 && static_cast<size_t>(t) < normals_.size() ? normals_[t] : Vec3::Zero();
   }
   size_t size() const;  // number of triangles (degenerate ones included)
+  // Starts loading what measuring triangle t reads (a hint for the cache; t may be anything).
+  void prefetch(int t) const;
 
  private:
   struct Impl;
