@@ -16,7 +16,8 @@ void collide(FluidState& s, SurfaceTracker& surface) {
   const long n = static_cast<long>(s.size());
   s.normal.resize(n, Vec3::Zero());
   s.triangle.resize(n, -1);
-#pragma omp parallel for schedule(dynamic, 256)
+  // Static, as the passes before and after: each thread finds its particles in its own cache.
+#pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     if (i + kAhead < n) surface.index().prefetch(s.triangle[i + kAhead]);  // the triangle a few particles on
     const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
