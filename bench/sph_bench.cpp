@@ -40,7 +40,10 @@ void solve(benchmark::State& state) {
   const Fixture f(n);
   SphReport r;
   for (auto _ : state) {
-    SphSolver solver(f.particles, f.surface, params);
+    state.PauseTiming();  // a copy of the fixture's particles, moved in as render() moves its own
+    ParticleSet particles = f.particles;
+    state.ResumeTiming();
+    SphSolver solver(std::move(particles), f.surface, params);
     solver.run();
     r = solver.report();
     benchmark::DoNotOptimize(solver.particles().velocity.data());
