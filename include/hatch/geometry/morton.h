@@ -31,16 +31,13 @@ inline std::uint64_t mortonKey(std::uint64_t ix, std::uint64_t iy, std::uint64_t
 inline std::uint64_t hilbertKey(std::uint64_t ix, std::uint64_t iy, std::uint64_t iz) {
   std::uint64_t x[3] = {ix & 0x1fffffULL, iy & 0x1fffffULL, iz & 0x1fffffULL};
   constexpr std::uint64_t kTop = 1ULL << 20;
-  for (std::uint64_t q = kTop; q > 1; q >>= 1) {  // inverse undo
+  for (std::uint64_t q = kTop; q > 1; q >>= 1) {  // inverse undo, without branches
     const std::uint64_t p = q - 1;
     for (int i = 0; i < 3; ++i) {
-      if (x[i] & q) {
-        x[0] ^= p;  // invert
-      } else {
-        const std::uint64_t t = (x[0] ^ x[i]) & p;  // exchange
-        x[0] ^= t;
-        x[i] ^= t;
-      }
+      const std::uint64_t set = 0 - ((x[i] & q) != 0);  // all ones where bit q of x[i] is set
+      const std::uint64_t t = (x[0] ^ x[i]) & p & ~set;  // set: invert x[0]'s low bits; else exchange them with x[i]'s
+      x[0] ^= (p & set) | t;
+      x[i] ^= t;
     }
   }
   for (int i = 1; i < 3; ++i) x[i] ^= x[i - 1];  // Gray encode
