@@ -308,7 +308,7 @@ NeighbourWorkspace::NeighbourWorkspace() : blocks_(std::make_unique<Blocks>()) {
 NeighbourWorkspace::~NeighbourWorkspace() = default;
 
 void findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf,
-                    NeighbourList& list, NeighbourWorkspace& workspace) {
+                    NeighbourList& list, NeighbourWorkspace& workspace, bool withIndex) {
   const long n = static_cast<long>(points.size());
   list.radius = radius;
   list.offset.resize(n + 1);  // counts written by searchBlock
@@ -336,14 +336,18 @@ void findNeighbours(const std::vector<Vec3>& points, double radius, const std::v
     w.blocks.reset(ws.blockArena.data() + b * kBlock * kBlockSlice, kBlock * kBlockSlice);
     searchBlock(tree, points, b, radius, slotOf, list, w);
   }
-  concatenate(work, &BlockWork::out, list.offset, list.index);
+  if (withIndex) {
+    concatenate(work, &BlockWork::out, list.offset, list.index);
+  } else {
+    for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];  // the counts' prefix sums only
+  }
   concatenate(work, &BlockWork::blocks, list.blockOffset, list.block);
 }
 
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf) {
   NeighbourList list;
   NeighbourWorkspace workspace;
-  findNeighbours(points, radius, slotOf, list, workspace);
+  findNeighbours(points, radius, slotOf, list, workspace, true);
   return list;
 }
 

@@ -156,11 +156,12 @@ void SphSolver::Impl::updateNeighbours() {
   const double skin = params.neighbourSkin * kernel.h();
   if (!neighbours.offset.empty() && skin > 0.0 && moved2 < 0.25 * skin * skin) return;  // all moved < skin / 2
   const auto t0 = Clock::now();
-  findNeighbours(s.position, kernel.support() + skin, pairs.slotOf, neighbours, neighbourWork);
+  findNeighbours(s.position, kernel.support() + skin, pairs.slotOf, neighbours, neighbourWork,
+                 params.sphNormals);  // eq. (7) reads the neighbours themselves; the pair loops, their blocks
   builtAt = s.position;
   moved2 = 0.0;
   report.neighbourRebuilds += 1;
-  report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.index.size()) / n : 0.0;
+  report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.offset[n]) / n : 0.0;
   report.seconds_neighbours += secondsSince(t0);
 }
 

@@ -42,7 +42,8 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points);
 // map `slotOf` (empty: slot = index).
 NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf = {});
 // The same into `list`, reusing its storage and the workspace's (no allocation once both
-// have grown to the size of the lists).
+// have grown to the size of the lists); without `withIndex`, list.index is left empty (the
+// offsets still count each point's neighbours: the pair loops need only the blocks).
 class NeighbourWorkspace {
  public:
   NeighbourWorkspace();
@@ -51,10 +52,10 @@ class NeighbourWorkspace {
   struct Blocks;
   std::unique_ptr<Blocks> blocks_;
   friend void findNeighbours(const std::vector<Vec3>&, double, const std::vector<int>&, NeighbourList&,
-                             NeighbourWorkspace&);
+                             NeighbourWorkspace&, bool);
 };
 void findNeighbours(const std::vector<Vec3>& points, double radius, const std::vector<int>& slotOf,
-                    NeighbourList& list, NeighbourWorkspace& workspace);
+                    NeighbourList& list, NeighbourWorkspace& workspace, bool withIndex);
 
 // Slots for the pair loops' blocks: consecutive points share a block of kPairBlock slots
 // while they stay within `span` (model units, max norm) of the block's first point; a

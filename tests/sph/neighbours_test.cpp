@@ -183,17 +183,23 @@ TEST(FindNeighbours, SameListsForOneAndTwoThreads) {
 
 // One workspace and one list reused across searches whose lists overflow the workspace's
 // arena and then fit it again, and across point sets of different sizes: every result
-// equals a fresh brute-force one.
+// equals a fresh brute-force one; without the index, the same counts and blocks.
 TEST(FindNeighbours, ReusedWorkspaceAndList) {
   NeighbourWorkspace workspace;
-  NeighbourList list;
+  NeighbourList list, blocksOnly;
   const std::vector<Vec3> big = fibonacciSphere(3000, 1.0), small = fibonacciSphere(700, 1.0);
   const double spacing = sphereSpacing(3000, 1.0);
   int run = 0;
   for (const auto& [points, radius] : {std::pair{&big, 3.0 * spacing}, std::pair{&big, 20.0 * spacing},
                                        std::pair{&big, 3.0 * spacing}, std::pair{&small, 0.5},
                                        std::pair{&big, 20.0 * spacing}, std::pair{&small, 0.1}}) {
-    findNeighbours(*points, radius, {}, list, workspace);
-    expectSameLists(list, bruteForce(*points, radius), "reused workspace, run " + std::to_string(run++));
+    findNeighbours(*points, radius, {}, list, workspace, true);
+    expectSameLists(list, bruteForce(*points, radius), "reused workspace, run " + std::to_string(run));
+    findNeighbours(*points, radius, {}, blocksOnly, workspace, false);
+    EXPECT_TRUE(blocksOnly.index.empty()) << run;
+    EXPECT_EQ(blocksOnly.offset, list.offset) << run;
+    EXPECT_EQ(blocksOnly.blockOffset, list.blockOffset) << run;
+    EXPECT_EQ(blocksOnly.block, list.block) << run;
+    ++run;
   }
 }
