@@ -63,7 +63,8 @@ void neighbourSearch(benchmark::State& state) {
   std::vector<Vec3> points = f.particles.position;
   const std::vector<int> order = hilbertOrder(points);
   for (long k = 0; k < static_cast<long>(order.size()); ++k) points[k] = f.particles.position[order[k]];
-  const double radius = 2.5 * 1.3 * f.particles.spacing * 1.25;  // M5 support, default h and skin
+  const double h = SphParams().smoothing * f.particles.spacing;
+  const double radius = (2.5 + SphParams().neighbourSkin) * h;  // M5 support plus the default skin
   size_t pairs = 0;
   for (auto _ : state) pairs = findNeighbours(points, radius).index.size();
   state.counters["nbrs"] = static_cast<double>(pairs) / points.size();
@@ -105,7 +106,7 @@ void forces(benchmark::State& state) {
   for (size_t i = 0; i < s.size(); ++i) s.density[i] += 0.01 * std::sin(0.1 * i);
   equationOfState(s, 1.0, 1.0);
   const Kernel kernel(KernelType::M5, 1.3 * f.particles.spacing);
-  const NeighbourList nb = findNeighbours(s.position, kernel.support() + 0.25 * kernel.h());
+  const NeighbourList nb = findNeighbours(s.position, kernel.support() + SphParams().neighbourSkin * kernel.h());
   std::vector<double> drhoDt;
   std::vector<Vec3> accel;
   PairWorkspace ws;
@@ -148,7 +149,8 @@ void registerAll() {
     benchmark::RegisterBenchmark("collision", collision)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
   for (long n : kSizes) {
     const long steps = n <= 20000 ? 100 : 20;  // the targets: 20k x 100 steps, 1M x 20 steps
-    for (long skin : {0L, 25L}) {
+    const long defaultSkin = std::lround(100.0 * SphParams().neighbourSkin);
+    for (long skin : {0L, defaultSkin}) {
       if (skin == 0 && n > 100000) continue;  // rebuild-every-step vs skin is measured up to 100k
       benchmark::RegisterBenchmark("solve", solve)
           ->Args({n, steps, skin})

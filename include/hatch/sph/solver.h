@@ -31,8 +31,9 @@ struct SphParams {
   bool sphNormals = false;      // also compute eq. (7)
   // Added by sph (not in the lead's first contract):
   int kernelDimension = 2;      // kernel normalisation: 2 for a surface (SPH-NOTES), 1 or 3
-  double neighbourSkin = 0.25;  // extra search radius / h; the list is rebuilt when a particle
-                                // has moved more than half of it since the last build (0: every step)
+  double neighbourSkin = 0.4;   // extra search radius / h; the list is rebuilt when a particle
+                                // has moved more than half of it since the last build (0: every step;
+                                // 0.4 measured fastest of 0.15-0.6 at 20k to 1M particles)
 };
 
 struct SphReport {
