@@ -84,8 +84,9 @@ SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
     list[m] = found[m].second;
     distance_[i * kCapacity + m] = found[m].first;
   }
-  if (k == 0) {  // nothing near (a far or non-finite point)
+  if (k == 0) {  // a non-finite point, or more than kCapacity triangles tied at the nearest distance
     count_[i] = 0;
+    backoff_[i] = kBackoff;  // the BVH for a while
     return surface_.closest(p, hint);
   }
   const double delta = 0.5 * (r - found[0].first) - kSlackRel * (p.cwiseAbs().maxCoeff() + r);

@@ -3,6 +3,10 @@
 // the simplified Karabassi et al. [7] test of the paper) and its velocity keeps only
 // the tangential component v_tan = v - (v.n_T) n_T of the triangle it touches.
 
+#include <algorithm>
+
+#include <omp.h>
+
 #include "hatch/geometry/surface_tracker.h"
 #include "sph_internal.h"
 
@@ -16,17 +20,22 @@ void collide(FluidState& s, SurfaceTracker& surface) {
   const long n = static_cast<long>(s.size());
   s.normal.resize(n, Vec3::Zero());
   s.triangle.resize(n, -1);
-  // Static, as the passes before and after: each thread finds its particles in its own cache.
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < n; ++i) {
-    if (i + kAhead < n) surface.index().prefetch(s.triangle[i + kAhead]);  // the triangle a few particles on
-    const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
-    if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
-    s.position[i] = hit.position;
-    s.triangle[i] = hit.triangle;
-    if (hit.normal.squaredNorm() > 0.5) s.normal[i] = hit.normal;  // degenerate triangle: keep the previous normal
-    const Vec3& ni = s.normal[i];
-    s.velocity[i] -= s.velocity[i].dot(ni) * ni;
+  // The static schedule's split (as the passes before and after: each thread finds its
+  // particles in its own cache), by hand so that the look-ahead stays in the thread's part.
+#pragma omp parallel
+  {
+    const long threads = omp_get_num_threads(), t = omp_get_thread_num(), q = n / threads, r = n % threads;
+    const long begin = t * q + std::min(t, r), end = begin + q + (t < r ? 1 : 0);
+    for (long i = begin; i < end; ++i) {
+      if (i + kAhead < end) surface.index().prefetch(s.triangle[i + kAhead]);  // the triangle a few particles on
+      const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
+      if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
+      s.position[i] = hit.position;
+      s.triangle[i] = hit.triangle;
+      if (hit.normal.squaredNorm() > 0.5) s.normal[i] = hit.normal;  // degenerate triangle: keep the previous normal
+      const Vec3& ni = s.normal[i];
+      s.velocity[i] -= s.velocity[i].dot(ni) * ni;
+    }
   }
 }
 

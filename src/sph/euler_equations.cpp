@@ -26,8 +26,9 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 namespace {
 
 constexpr long kBlock = 128;  // particles per call of the pair loops
-// Largest m_j W_ij store kept from the rates pass for XSPH (~370k particles; measured with
-// scripts/bench.sh: kept, one force pass 15% faster at 100k, 10% at 300k, 5% slower at 1M).
+// Largest m_j W_ij store kept from the rates pass for XSPH (~365k particles at the default
+// skin; measured with scripts/bench.sh: kept, one force pass 15% faster at 100k, 10% at 300k,
+// 5% slower at 1M).
 constexpr size_t kKeptWeightsMax = size_t(128) << 20;
 static_assert(kPairBlock == pairs::kBlockWidth, "one block width for the lists and the pair loops");
 
@@ -120,7 +121,7 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   ws.sums.resize(4 * n);
   if (n == 0) return;
   scaleSources(s, h, c, rho0, ws);
-  // m_j W_ij kept for the XSPH pass, a float per lane of the blocks (~340 bytes a
+  // m_j W_ij kept for the XSPH pass, a float per lane of the blocks (~365 bytes a
   // particle), while they stay cache-sized; beyond, XSPH recomputes them (the same bits).
   const size_t kept = nb.block.size() * kPairBlock;
   ws.weightsReady = kept * sizeof(float) <= kKeptWeightsMax;
@@ -144,9 +145,9 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
 }
 
 void eulerUpdate(FluidState& s, double dt, const std::vector<double>& drhoDt, const std::vector<Vec3>& accel,
-                 double c, double rho0, PairWorkspace& ws) {
+                 double c, double rho0, bool forXsph, PairWorkspace& ws) {
   const long n = static_cast<long>(s.size());
-  const bool scale = static_cast<long>(ws.rho.size()) == slotCount(ws, n);  // eulerRates set it up
+  const bool scale = forXsph && static_cast<long>(ws.rho.size()) == slotCount(ws, n);  // eulerRates set it up
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     s.density[i] += dt * drhoDt[i];  // rho(t + dt) = rho(t) + dt drho/dt

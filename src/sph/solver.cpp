@@ -256,7 +256,7 @@ void SphSolver::step() {
   auto t0 = Clock::now();
   const double c = m.report.soundSpeed, rho0 = m.params.rho0;
   eulerRates(s, m.neighbours, m.kernel, m.gravity, c, rho0, m.drhoDt, m.accel, m.pairs);
-  eulerUpdate(s, dt, m.drhoDt, m.accel, c, rho0, m.pairs);
+  eulerUpdate(s, dt, m.drhoDt, m.accel, c, rho0, m.params.xsph != 0.0, m.pairs);
   xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
   m.advect();  // x += v dt, and the checks before collision
   m.report.seconds_forces += secondsSince(t0);

@@ -95,10 +95,11 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
                 double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
                 const pairs::PairLoops* loops = nullptr);
 
-// Explicit Euler for eqs. (3) and (6): rho += dt drho/dt, v += dt a; the XSPH pass's scaled
-// velocities and densities are written on the way (after eulerRates on the same `ws`).
+// Explicit Euler for eqs. (3) and (6): rho += dt drho/dt, v += dt a; with forXsph, the XSPH
+// pass's scaled velocities and densities are written on the way (after eulerRates on the
+// same `ws`, for an xsphCorrection right after).
 void eulerUpdate(FluidState& s, double dt, const std::vector<double>& drhoDt, const std::vector<Vec3>& accel,
-                 double c, double rho0, PairWorkspace& ws);
+                 double c, double rho0, bool forXsph, PairWorkspace& ws);
 
 // XSPH velocity correction (paper, after eq. 6) with epsilon `eps`, on the positions
 // eulerRates left in `ws` (unchanged since) and the updated velocities and densities;

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -125,6 +126,29 @@ TEST(SurfaceTracker, RejectsANonPositiveReach) {
   const TriangleIndex index(s);
   EXPECT_THROW(SurfaceTracker(index, 0.0, 4), Error);
   EXPECT_THROW(SurfaceTracker(index, -1.0, 4), Error);
+}
+
+// A point on a vertex shared by more triangles than a list holds (all tied at distance 0):
+// no list can be kept, so the tracker asks the BVH and waits before trying a list again.
+TEST(SurfaceTracker, ManyTiedTrianglesBackOffToTheBvh) {
+  TriangleSoup fan;
+  const int sides = 3 * SurfaceTracker::kCapacity;
+  fan.positions.push_back(Vec3::Zero());
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2.0 * M_PI * k / sides;
+    fan.positions.push_back(Vec3(std::cos(a), std::sin(a), 0.1 * std::sin(3.0 * a)));
+  }
+  for (int k = 0; k < sides; ++k) fan.triangles.push_back({0, 1 + k, 1 + (k + 1) % sides});
+  const TriangleIndex index(fan);
+  SurfaceTracker tracker(index, 0.05, 1);
+  const int queries = 90;
+  for (int q = 0; q < queries; ++q) {
+    const SurfacePoint got = tracker.closest(0, Vec3::Zero(), 0);
+    ASSERT_TRUE(same(got, index.closest(Vec3::Zero()))) << q;
+    ASSERT_EQ(got.triangle, 0) << q;  // the lowest index of the tie
+  }
+  EXPECT_EQ(tracker.listAnswers(), 0);
+  EXPECT_LE(tracker.rebuilds(), queries / 8 + 1) << "a list build tried at every query";
 }
 
 TEST(SurfaceTracker, EmptySurfaceAnswersNoTriangle) {

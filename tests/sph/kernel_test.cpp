@@ -297,6 +297,31 @@ TEST(PairLoops, EveryCopyGivesTheGenericBits) {
   if (tested == 0) GTEST_SKIP() << "no AVX2 or AVX-512 copy, or neither on this processor";
 }
 
+// The explicit Euler update hands the XSPH pass its scaled velocities and densities: the
+// same bits as when the XSPH pass scales them itself.
+TEST(PairLoops, XsphAfterEulerUpdateGivesTheSelfScaledBits) {
+  for (KernelType type : {KernelType::M5, KernelType::Liu}) {
+    PairCase a = pairCase(type, 1.0), b = pairCase(type, 1.0);
+    std::vector<double> drhoA, drhoB;
+    std::vector<Vec3> accelA, accelB;
+    PairWorkspace wa, wb;
+    const double dt = 1e-3;
+    eulerRates(a.s, a.nb, a.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoA, accelA, wa);
+    eulerRates(b.s, b.nb, b.kernel, Vec3(0, 0, -1), 10.0, 1.0, drhoB, accelB, wb);
+    eulerUpdate(a.s, dt, drhoA, accelA, 10.0, 1.0, true, wa);  // scales on the way
+    eulerUpdate(b.s, dt, drhoB, accelB, 10.0, 1.0, false, wb);  // leaves it to xsphCorrection
+    ASSERT_TRUE(wa.velocitiesScaled);
+    ASSERT_FALSE(wb.velocitiesScaled);
+    xsphCorrection(a.s, a.nb, a.kernel, 10.0, 1.0, 0.5, wa);
+    xsphCorrection(b.s, b.nb, b.kernel, 10.0, 1.0, 0.5, wb);
+    EXPECT_FALSE(wa.velocitiesScaled);
+    for (size_t i = 0; i < a.s.size(); ++i) {
+      ASSERT_EQ(a.s.velocity[i], b.s.velocity[i]) << i;
+      ASSERT_EQ(a.s.density[i], b.s.density[i]) << i;
+    }
+  }
+}
+
 // The XSPH pass takes m_j W_ij as eulerRates kept them, or recomputes them when they are not
 // kept: the same bits either way, with every copy of the pair loops.
 TEST(PairLoops, XsphFromKeptWeightsGivesTheRecomputedBits) {

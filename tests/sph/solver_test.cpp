@@ -242,9 +242,9 @@ TEST(SphSolver, NeighbourSkinGivesTheSameResultWithFewerRebuilds) {
   const TriangleSoup sphere = test::icosphere(4);
   const TriangleIndex surface(sphere);
   const ParticleSet in = test::vertexParticles(sphere, surface);
-  SphParams everyStep = viewParams(40), skinned = viewParams(40);
+  SphParams everyStep = viewParams(40), skinned = viewParams(40);  // skinned: the default skin
   everyStep.neighbourSkin = 0.0;
-  skinned.neighbourSkin = 0.25;
+  ASSERT_GT(skinned.neighbourSkin, 0.0);
   SphSolver a(in, surface, everyStep), b(in, surface, skinned);
   a.run();
   b.run();

@@ -16,7 +16,7 @@ struct SurfacePoint {
   int triangle = -1;             // index into soup.triangles
   Vec3 barycentric = Vec3::Zero();
   double distance = 0.0;         // |query - position|
-  Vec3 normal = Vec3::Zero();    // TriangleIndex::normal(triangle) (stored beside its corners)
+  Vec3 normal = Vec3::Zero();    // in TriangleIndex's answers: normal(triangle), stored beside its corners
 };
 
 // Closest point to p on triangle (a, b, c): Ericson, Real-Time Collision Detection 5.1.5.
