@@ -153,6 +153,19 @@ TEST(TriangleIndex, AgreesWithBruteForceOnMeshSuite) {
   }
 }
 
+// As documented: a NaN query gets no triangle; an infinite one, a triangle at infinite distance.
+TEST(TriangleIndex, NonFiniteQueries) {
+  const TriangleSoup s = test::icosphere(1);
+  const TriangleIndex index(s);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (int hint : {-1, 0, 7}) {
+    EXPECT_EQ(index.closest(Vec3(nan, 0, 0), hint).triangle, -1) << hint;
+    const SurfacePoint far = index.closest(Vec3(inf, 0, 0), hint);
+    EXPECT_GE(far.triangle, 0) << hint;
+    EXPECT_EQ(far.distance, inf) << hint;
+  }
+}
+
 TEST(TriangleIndex, PointsOnVerticesAndEdgesAreAtDistanceZero) {
   for (const auto& m : test::meshSuite()) {
     const TriangleIndex index(m.soup);

@@ -38,7 +38,7 @@ class TriangleIndex {
 
   // Exact closest point over all triangles. Ties are broken by the lowest triangle
   // index so the answer does not depend on traversal order. Thread-safe (const).
-  // A non-finite p returns triangle -1.
+  // A NaN p returns triangle -1 (an infinite one: some triangle, at infinite distance).
   SurfacePoint closest(const Vec3& p) const;
   // The same answer as closest(p), bit for bit, usually faster when `hint` (any
   // triangle index, e.g. last step's) is near the answer. hint < 0 or out of range is ignored.
