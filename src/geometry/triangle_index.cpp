@@ -84,7 +84,7 @@ struct TriangleIndex::Impl {
   std::vector<int> leafIds;                   // input triangle index in leaf order
   std::vector<Vec3> leafPlane;  // unit normal per leaf triangle, zero where too thin to prune with
   std::vector<Eigen::Vector4d> leafBall;  // per leaf triangle: a ball holding it (centre, radius)
-  std::vector<Vec3> leafNormal;  // normal(t) in leaf order (SurfacePoint::normal)
+  std::vector<Vec3> leafNormal;  // normal(t) in leaf order (also SurfacePoint::normal)
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
   void build(std::vector<BuildItem>& items);
@@ -392,11 +392,6 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
     all.grow(b);
   }
-  normals_.resize(n);
-  for (size_t t = 0; t < n; ++t) {
-    const Vec3 *c = &impl_->corners[3 * t];
-    normals_[t] = triangleNormal(c[0], c[1], c[2]);
-  }
   if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
 }
@@ -416,6 +411,10 @@ SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int coun
 }
 
 size_t TriangleIndex::size() const { return impl_->slotOf.size(); }
+
+Vec3 TriangleIndex::normal(int t) const {
+  return t >= 0 && static_cast<size_t>(t) < impl_->slotOf.size() ? impl_->leafNormal[impl_->slotOf[t]] : Vec3::Zero();
+}
 
 void TriangleIndex::prefetch(int t) const {
   const Impl& m = *impl_;

@@ -41,8 +41,8 @@ constexpr double kGroupReach = 2.0;    // a group's bounding box half-diagonal s
 constexpr long kSubgroupMax = 8;       // points sharing one narrowed candidate list at most
 constexpr double kSubgroupReach = 0.5; // the same bound for a sub-group
 constexpr int kLeafSize = 96;          // kd-tree leaf size (the queries are few and large)
-constexpr long kOutSlice = 48;         // arena entries per point for its neighbours (~40 with the default skin)
-constexpr long kBlockSlice = 16;       // and for its pair blocks (~11)
+constexpr long kOutSlice = 48;         // arena entries per point for its neighbours (~43 with the default skin)
+constexpr long kBlockSlice = 16;       // and for its pair blocks (~11.4; no block overflowed at 20k or 1M)
 
 // Result set keeping only the indices (no distance pairs, no sorting).
 struct IndexResultSet {
@@ -245,12 +245,17 @@ void searchBlock(const KdTree& tree, const std::vector<Vec3>& p, long b, double 
   }
 }
 
-// Prefix sums of the counts in offset[1..n] into offsets, and the blocks' lists, in order,
-// into `out` (resized, its storage reused).
+// The counts in offset[1..n] into offsets (prefix sums).
+void sumCounts(detail::BigVector<long>& offset) {
+  for (size_t i = 1; i < offset.size(); ++i) offset[i] += offset[i - 1];
+}
+
+// Offsets from the counts (sumCounts), and the blocks' lists, in order, into `out`
+// (resized, its storage reused).
 void concatenate(const std::vector<BlockWork>& work, Growing BlockWork::*part, detail::BigVector<long>& offset,
                  detail::BigVector<int>& out) {
   const long n = static_cast<long>(offset.size()) - 1;
-  for (long i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  sumCounts(offset);
   if (static_cast<long>(out.capacity()) < offset[n]) out.reserve(offset[n] + offset[n] / 8);  // room to grow
   out.resize(offset[n]);
   std::vector<long> at(work.size() + 1, 0);
@@ -336,11 +341,10 @@ void findNeighbours(const std::vector<Vec3>& points, double radius, const std::v
     w.blocks.reset(ws.blockArena.data() + b * kBlock * kBlockSlice, kBlock * kBlockSlice);
     searchBlock(tree, points, b, radius, slotOf, list, w);
   }
-  if (withIndex) {
+  if (withIndex)
     concatenate(work, &BlockWork::out, list.offset, list.index);
-  } else {
-    for (long i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];  // the counts' prefix sums only
-  }
+  else
+    sumCounts(list.offset);
   concatenate(work, &BlockWork::blocks, list.blockOffset, list.block);
 }
 

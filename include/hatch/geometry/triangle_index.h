@@ -56,9 +56,7 @@ class TriangleIndex {
                             double moved = 0.0, int first = -1) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
-  Vec3 normal(int t) const {
-    return t >= 0 && static_cast<size_t>(t) < normals_.size() ? normals_[t] : Vec3::Zero();
-  }
+  Vec3 normal(int t) const;
   size_t size() const;  // number of triangles (degenerate ones included)
   // Starts loading what measuring triangle t reads (a hint for the cache; t may be anything).
   void prefetch(int t) const;
@@ -66,7 +64,6 @@ class TriangleIndex {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
-  std::vector<Vec3> normals_;  // normal(t), computed once
 };
 
 }  // namespace hatch
