@@ -55,6 +55,6 @@ if(HATCH_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
 
-# Measurement tools (not installed): the field comparison of the README.
+# Measurement tools (not installed): the field comparison of docs/method.md.
 add_executable(compare_fields tools/compare_fields.cpp)
 target_link_libraries(compare_fields PRIVATE hatch::core nanoflann::nanoflann)
