@@ -21,19 +21,21 @@ namespace fs = std::filesystem;
 struct ReadmeModel {
   std::string path;
   size_t vertices, faces;
-  bool quads;  // "F quads": each becomes two triangles
+  bool quads;  // the cell names quads ("180 quads", "180 faces: 160 quads, ..."): polygon input
 };
 
-// Rows "| file | V / F [quads] | ..." of a README's model table.
+// Rows "| file | V / F [note] | ..." of a README's model table; the note may say the faces are quads
+// or that some repeat ("5205 / 11102 (502 of them repeated)").
 std::vector<ReadmeModel> readmeModels(const std::string& dir) {
   std::vector<ReadmeModel> out;
   std::ifstream in(fs::path(dir) / "README.md");
-  const std::regex row(R"(^\|\s*([\w.]+\.(obj|off|ply|stl))\s*\|\s*(\d+)\s*/\s*(\d+)( quads)?\s*\|)");
+  const std::regex row(R"(^\|\s*([\w.]+\.(obj|off|ply|stl))\s*\|\s*(\d+)\s*/\s*(\d+)([^|]*)\|)");
   std::string line;
   std::smatch m;
   while (std::getline(in, line))
     if (std::regex_search(line, m, row))
-      out.push_back({(fs::path(dir) / m[1].str()).string(), std::stoul(m[3].str()), std::stoul(m[4].str()), m[5].matched});
+      out.push_back({(fs::path(dir) / m[1].str()).string(), std::stoul(m[3].str()), std::stoul(m[4].str()),
+                     m[5].str().find("quad") != std::string::npos});
   return out;
 }
 
@@ -74,7 +76,7 @@ void checkModels(const std::string& dir, size_t minimum) {
       EXPECT_EQ(s.triangles.size() + r.duplicateDropped, m.faces) << m.path;
     }
     EXPECT_EQ(r.degenerateDropped, 0u) << m.path << ": " << describeDrops(r);
-    // Only the dragon repeats faces (502 of them, ../shared/data/README.md does not say so).
+    // Only the dragon repeats faces (its README row says 502 of them).
     if (m.path.find("dragon") == std::string::npos) {
       EXPECT_EQ(r.duplicateDropped, 0u) << m.path << ": " << describeDrops(r);
     }
