@@ -34,16 +34,16 @@ function(hatch_module name)
   set_target_properties(hatch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render)
+set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render batch)
 foreach(m IN LISTS HATCH_MODULES)
   add_subdirectory(src/${m})
 endforeach()
 
 add_library(hatch_all INTERFACE)
-target_link_libraries(hatch_all INTERFACE hatch_render)
+target_link_libraries(hatch_all INTERFACE hatch_render hatch_batch)
 add_library(hatch::core ALIAS hatch_all)
 
-add_executable(hatch app/main.cpp app/options.cpp)
+add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp)
 target_link_libraries(hatch PRIVATE hatch::core CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "hatch/batch/job.h"
 #include "hatch/core/error.h"
 #include "hatch/output/write.h"
 #include "hatch/render.h"
@@ -27,14 +28,6 @@ class StderrLogger : public hatch::Logger {
  private:
   bool verbose_;
 };
-
-// out.svg, step 10 -> out-0010.svg
-std::string framePath(const std::string& out, int step) {
-  std::filesystem::path p(out);
-  char num[16];
-  std::snprintf(num, sizeof num, "-%04d", step);
-  return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
-}
 
 std::string commandLine(int argc, char** argv) {
   std::string line = "hatch";
@@ -67,11 +60,19 @@ int main(int argc, char** argv) {
     params.description = commandLine(argc, argv);
     hatch::OutputOptions out;
     out.dpi = opt.dpi;
-    if (opt.cameraOut == opt.output) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
-    hatch::outputFormatFor(opt.output);  // an unknown extension fails before any work
-    auto onFrame = [&](int step, const hatch::Drawing& d) { hatch::writeDrawing(d, framePath(opt.output, step), out); };
-    hatch::RenderResult result = hatch::render(opt.model, params, &log, onFrame);
-    hatch::writeDrawing(result.drawing, opt.output, out);
+    hatch::ViewJob view;
+    view.azimuthDeg = params.camera.azimuthDeg;
+    view.elevationDeg = params.camera.elevationDeg;
+    view.outputs = outputPaths(opt.output, opt.batch.formats);
+    for (const std::string& path : view.outputs) {
+      if (opt.cameraOut == path) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
+      hatch::outputFormatFor(path);  // an unknown extension fails before any work
+    }
+    hatch::ViewResult result = hatch::runModelJob({opt.model, {view}}, params, out, false, &log).front();
+    if (result.status == hatch::JobStatus::Failed) {
+      std::cerr << "hatch: " << result.error << "\n";
+      return result.errorKind == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
+    }
     if (!opt.cameraOut.empty()) hatch::writeFileAtomic(opt.cameraOut, hatch::cameraJson(result.camera) + "\n");
     if (opt.stats) std::cout << result.stats.dump() << "\n";
     return kExitOk;

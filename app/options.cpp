@@ -126,6 +126,7 @@ void defineOptions(CLI::App& app, CliOptions& o) {
   defineCameraOptions(app, o);
   defineSolverOptions(app, o);
   defineIllustrationOptions(app, o);
+  defineBatchOptions(app, o.batch);
 }
 
 hatch::RenderParams toRenderParams(const CliOptions& o) {

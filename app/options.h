@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "batch_options.h"
 #include "hatch/render.h"
 
 namespace CLI {
@@ -19,6 +20,7 @@ struct CliOptions {
   std::string view = "30,20", up = "y", eye, target, size = "800,800px", light;
   std::string seeding = "uniform", kernel = "m5", field = "sph", style = "lines", normals = "triangle";
   std::string layers = "outline,hatch,cross,silhouette";
+  BatchCli batch;
 };
 
 // Declares every option with its default and unit on `app`, bound to `opt`.

@@ -2,6 +2,9 @@
 // hatch::render: the whole pipeline, top to bottom (README, "How it works").
 //   load mesh -> seed particles -> run SPH -> build fields -> classify tone ->
 //   visibility -> strokes -> order paths -> drawing
+// split in two so several views of one model share the first part:
+//   prepareModel: load mesh, surface index, seed particles (nothing depends on the camera)
+//   renderView:   camera, depth buffer, outline, SPH (gravity follows the view), strokes, paths
 // The library never prints or exits; it throws hatch::Error and logs through Logger.
 
 #include <functional>
@@ -12,6 +15,7 @@
 #include "hatch/core/log.h"
 #include "hatch/draw/drawing.h"
 #include "hatch/draw/paths.h"
+#include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/illustrate.h"
 #include "hatch/seed/seed.h"
 #include "hatch/sph/solver.h"
@@ -47,9 +51,32 @@ struct RenderResult {
   Json stats = Json::object();       // the --stats object
 };
 
-// Throws Error on bad input or parameters. `onFrame(step, drawing)` receives the
-// drawing after every `params.frames` solver steps when frames > 0.
+using FrameCallback = std::function<void(int, const Drawing&)>;
+
+// The view-independent part of a render: what every view of one model shares.
+struct PreparedModel {
+  std::string path;
+  TriangleSoup soup;         // model coordinates, every face kept
+  TriangleIndex surface;     // closest-point queries on `soup`
+  ParticleSet particles;     // seeded on the surface, at rest (before any flow)
+  Json stats = Json::object();    // the --stats members "model", "input", "particles"
+  Json seconds = Json::object();  // wall seconds of "load", "index", "seed"
+};
+
+// Loads `modelPath`, indexes it and seeds particles with params.seed (params.camera,
+// page and illustration are not read). Throws Error on bad input or parameters.
+PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log = nullptr);
+
+// One view of a prepared model: the camera from params.camera, a fresh copy of the
+// seeded particles run through the field. `model` is only read: any number of views
+// may be rendered from it, one after another or on several threads.
+// `onFrame(step, drawing)` receives the drawing after every `params.frames` solver
+// steps when frames > 0. The stats are the model's followed by the view's.
+RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log = nullptr,
+                        const FrameCallback& onFrame = {});
+
+// prepareModel + renderView. Throws Error on bad input or parameters.
 RenderResult render(const std::string& modelPath, const RenderParams& params, Logger* log = nullptr,
-                    const std::function<void(int, const Drawing&)>& onFrame = {});
+                    const FrameCallback& onFrame = {});
 
 }  // namespace hatch

@@ -1,6 +1,7 @@
 // hatch::render: the whole pipeline, one stage per call, top to bottom.
 //   load mesh -> seed particles -> run SPH -> build fields -> classify tone ->
 //   visibility -> strokes -> order paths -> drawing
+// prepareModel holds the stages before the camera, renderView the rest.
 
 #include "hatch/render.h"
 
@@ -12,7 +13,6 @@
 #include <filesystem>
 
 #include "hatch/core/error.h"
-#include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"
 #include "hatch/mesh/weld.h"
 #include "hatch/view/depth_buffer.h"
@@ -25,6 +25,7 @@ using Clock = std::chrono::steady_clock;
 // Wall time per stage, in seconds, gathered into the --stats "seconds" object.
 class StageTimer {
  public:
+  explicit StageTimer(Json seconds = Json::object()) : seconds_(std::move(seconds)) {}
   void lap(const char* stage) {
     auto now = Clock::now();
     seconds_[stage] = std::chrono::duration<double>(now - start_).count();
@@ -33,7 +34,7 @@ class StageTimer {
   const Json& seconds() const { return seconds_; }
 
  private:
-  Json seconds_ = Json::object();
+  Json seconds_;
   Clock::time_point start_ = Clock::now();
 };
 
@@ -67,10 +68,10 @@ bool wanted(const RenderParams& p, LayerRole role) {
 
 // Everything the drawing needs that does not change while the solver runs.
 struct Scene {
-  TriangleSoup soup;
+  const TriangleSoup& soup;
   Camera camera;
   DepthBuffer depth;
-  TriangleIndex surface;
+  const TriangleIndex& surface;
   Layer outline;
 };
 
@@ -128,7 +129,7 @@ Illustration illustrateScene(const RenderParams& p, const Scene& scene, const Pa
 
 // The direction field: the SPH flow (paper section 3.1) or one of the baselines.
 ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet particles, Json& stats, Logger* log,
-                         const std::function<void(int, const Drawing&)>& onFrame) {
+                         const FrameCallback& onFrame) {
   SphParams sph = p.sph;
   sph.gravityDirection = scene.camera.forward;  // gravity along the view (paper, section 5)
   sph.sphNormals = sph.sphNormals || p.illustration.normals == NormalSource::Sph;
@@ -176,12 +177,10 @@ Json inputJson(const TriangleSoup& soup, const LoadReport& r) {
 
 }  // namespace
 
-RenderResult render(const std::string& modelPath, const RenderParams& params, Logger* log,
-                    const std::function<void(int, const Drawing&)>& onFrame) {
+PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
   if (params.threads > 0) omp_set_num_threads(params.threads);
-  RenderResult result;
-  Json& stats = result.stats;
+  Json stats = Json::object();
   stats["model"] = std::filesystem::path(modelPath).filename().string();
   StageTimer timer;
 
@@ -193,23 +192,38 @@ RenderResult render(const std::string& modelPath, const RenderParams& params, Lo
     logWarn(log, modelPath + ": " + describeDrops(loaded));
   timer.lap("load");
 
-  // Camera, depth buffer, surface index, outline layer
-  Camera camera = makeCamera(soup, params.camera, params.page.width, params.page.height);
-  DepthBuffer depth(soup, camera, depthPixelsPerUnit(params.page));
-  OutlineParams op = params.outline;
-  op.width = params.illustration.penWidth * unitsPerMm(params.page);
-  Layer outline = drawOutline(soup, camera, depth, op);
+  // Surface index (closest point on the triangles)
   TriangleIndex surface(soup);
-  Scene scene{std::move(soup), camera, std::move(depth), std::move(surface), std::move(outline)};
-  timer.lap("view");
+  timer.lap("index");
 
   // Seed particles (Loop subdivision, even spacing)
-  ParticleSet particles = seedParticles(scene.soup, scene.surface, params.seed);
+  ParticleSet particles = seedParticles(soup, surface, params.seed);
   stats["particles"] = particles.size();
   timer.lap("seed");
+  return PreparedModel{modelPath,          std::move(soup),  std::move(surface),
+                       std::move(particles), std::move(stats), timer.seconds()};
+}
 
-  // Run SPH (or a baseline field)
-  particles = computeField(params, scene, std::move(particles), stats, log, onFrame);
+RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
+                        const FrameCallback& onFrame) {
+  validate(params);
+  if (params.threads > 0) omp_set_num_threads(params.threads);
+  RenderResult result;
+  Json& stats = result.stats;
+  stats = model.stats;
+  StageTimer timer(model.seconds);
+
+  // Camera, depth buffer, outline layer
+  Camera camera = makeCamera(model.soup, params.camera, params.page.width, params.page.height);
+  DepthBuffer depth(model.soup, camera, depthPixelsPerUnit(params.page));
+  OutlineParams op = params.outline;
+  op.width = params.illustration.penWidth * unitsPerMm(params.page);
+  Layer outline = drawOutline(model.soup, camera, depth, op);
+  Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline)};
+  timer.lap("view");
+
+  // Run SPH (or a baseline field) on a copy of the seeded particles
+  ParticleSet particles = computeField(params, scene, model.particles, stats, log, onFrame);
   timer.lap("field");
 
   // Fields, tone, visibility, strokes
@@ -222,6 +236,11 @@ RenderResult render(const std::string& modelPath, const RenderParams& params, Lo
   timer.lap("paths");
   stats["seconds"] = timer.seconds();
   return result;
+}
+
+RenderResult render(const std::string& modelPath, const RenderParams& params, Logger* log,
+                    const FrameCallback& onFrame) {
+  return renderView(prepareModel(modelPath, params, log), params, log, onFrame);
 }
 
 }  // namespace hatch

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "cli_run.h"
 #include "mesh_suite.h"
 
 namespace hatch {
@@ -19,33 +20,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs hatch with `args`; captures stdout and stderr through files.
-CliRun hatch(const std::string& args, const std::string& dir) {
-  std::string out = dir + "/stdout.txt", err = dir + "/stderr.txt";
-  std::string cmd = std::string(HATCH_BINARY) + " " + args + " >" + out + " 2>" + err;
-  int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
-void writeText(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+using test::CliRun;
+using test::hatch;
+using test::lines;
+using test::slurp;
+using test::writeText;
 
 const char* kFast = " --particles 1500 --steps 5";
 

@@ -1,0 +1,2 @@
+hatch_module(batch SOURCES job.cpp DEPS hatch_render)
+target_compile_definitions(hatch_batch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")

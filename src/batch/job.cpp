@@ -1,0 +1,161 @@
+// One model's views: prepare once, render each view, write each format.
+
+#include "hatch/batch/job.h"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+namespace hatch {
+namespace {
+
+namespace fs = std::filesystem;
+
+ViewResult failure(const Error& e) {
+  ViewResult r;
+  r.errorKind = e.kind();
+  r.error = e.what();
+  return r;
+}
+
+// Any exception as a one-line failure naming the input.
+ViewResult failureOf(const std::exception_ptr& caught, const std::string& input) {
+  try {
+    std::rethrow_exception(caught);
+  } catch (const Error& e) {
+    return failure(e);
+  } catch (const std::exception& e) {
+    return failure(Error(Error::Kind::Runtime, input, e.what()));
+  }
+}
+
+std::string readSmallFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool upToDate(const ViewJob& view) {
+  if (view.stampPath.empty()) return false;
+  for (const std::string& out : view.outputs) {
+    std::error_code ec;
+    if (!fs::is_regular_file(out, ec)) return false;
+  }
+  return readSmallFile(view.stampPath) == view.stamp + "\n";
+}
+
+void guarded(const JobHooks& hooks, const std::function<void()>& write) {
+  if (hooks.guardWrite) hooks.guardWrite(write);
+  else write();
+}
+
+// One view: render, then write every format (and the stamp last, so a stamp
+// never vouches for an output that was not written).
+ViewResult runView(const PreparedModel& model, const ViewJob& view, RenderParams params, const OutputOptions& output,
+                   Logger* log, const JobHooks& hooks) {
+  params.camera.azimuthDeg = view.azimuthDeg;
+  params.camera.elevationDeg = view.elevationDeg;
+  FrameCallback onFrame;
+  if (hooks.writeFrames && params.frames > 0)
+    onFrame = [&](int step, const Drawing& d) {
+      guarded(hooks, [&] {
+        for (const std::string& out : view.outputs) writeDrawing(d, framePath(out, step), output);
+      });
+    };
+  RenderResult rendered = renderView(model, params, log, onFrame);
+  if (hooks.onStage) hooks.onStage("write");
+  guarded(hooks, [&] {
+    for (const std::string& out : view.outputs) writeDrawing(rendered.drawing, out, output);
+    if (!view.stampPath.empty()) writeFileAtomic(view.stampPath, view.stamp + "\n");
+  });
+  ViewResult r;
+  r.status = JobStatus::Ok;
+  r.camera = rendered.camera;
+  r.stats = std::move(rendered.stats);
+  return r;
+}
+
+}  // namespace
+
+const char* statusName(JobStatus status) {
+  switch (status) {
+    case JobStatus::Ok: return "ok";
+    case JobStatus::Skipped: return "skipped";
+    case JobStatus::Failed: break;
+  }
+  return "failed";
+}
+
+std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputOptions& output,
+                                    bool skipExisting, Logger* log, const JobHooks& hooks) {
+  std::vector<ViewResult> results(job.views.size());
+  std::vector<bool> todo(job.views.size(), true);
+  bool any = false;
+  for (size_t v = 0; v < job.views.size(); ++v) {
+    if (skipExisting && upToDate(job.views[v])) {
+      results[v].status = JobStatus::Skipped;
+      todo[v] = false;
+    }
+    any = any || todo[v];
+  }
+  if (!any) return results;
+
+  // The shared part: mesh, index, seeding
+  if (hooks.onStage) hooks.onStage("load");
+  std::optional<PreparedModel> model;
+  try {
+    model.emplace(prepareModel(job.input, params, log));
+  } catch (...) {
+    ViewResult failed = failureOf(std::current_exception(), job.input);
+    for (size_t v = 0; v < job.views.size(); ++v)
+      if (todo[v]) results[v] = failed;
+    return results;
+  }
+
+  // Each view on its own copy of the seeded particles
+  for (size_t v = 0; v < job.views.size(); ++v) {
+    if (!todo[v]) continue;
+    if (hooks.cancelled && hooks.cancelled()) {
+      results.resize(v);
+      break;
+    }
+    if (hooks.onStage) hooks.onStage("view " + std::to_string(v + 1) + "/" + std::to_string(job.views.size()));
+    try {
+      results[v] = runView(*model, job.views[v], params, output, log, hooks);
+    } catch (...) {
+      results[v] = failureOf(std::current_exception(), job.input);
+    }
+  }
+  return results;
+}
+
+std::string framePath(const std::string& output, int step) {
+  fs::path p(output);
+  char num[16];
+  std::snprintf(num, sizeof num, "-%04d", step);
+  return (p.parent_path() / (p.stem().string() + num + p.extension().string())).string();
+}
+
+std::string renderStamp(const std::string& input, const std::string& optionsText, const ViewJob& view) {
+  struct stat st {};
+  if (::stat(input.c_str(), &st) != 0) throw Error(Error::Kind::Input, input, "cannot read the file's size and time");
+  std::ostringstream text;
+  text.imbue(std::locale::classic());
+  text.precision(17);
+  text << "hatch " << HATCH_VERSION << "\n" << optionsText << "\nview " << view.azimuthDeg << ","
+       << view.elevationDeg << "\ninput " << st.st_size << " " << st.st_mtim.tv_sec << "." << st.st_mtim.tv_nsec;
+  for (const std::string& out : view.outputs) text << "\noutput " << out;
+  // FNV-1a, 64 bits: stable across runs, compilers and machines.
+  std::uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : text.str()) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+}  // namespace hatch
