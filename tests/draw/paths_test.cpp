@@ -350,7 +350,7 @@ TEST(Paths, DegenerateInputsStayCorrect) {
   EXPECT_TRUE(dots.strokes.empty());
 }
 
-TEST(Paths, HundredThousandStrokesOrderWellUnderASecond) {
+TEST(Paths, HundredThousandStrokesTravelUnderTwoPercentInkKept) {
   // Hatch-like: 100k short parallel segments over a 300 x 300 page, shuffled
   std::mt19937 rng(5u);
   std::uniform_real_distribution<double> u(0.0, 300.0), len(0.5, 3.0);

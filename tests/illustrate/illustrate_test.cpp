@@ -103,7 +103,9 @@ TEST(Illustrate, SeededSphFieldOnSpot) {
       dump(ill, scene.camera, std::string("spot_sph_") + nn + "_" + styleName(style));
       SCOPED_TRACE(std::string(nn) + " " + styleName(style));
       EXPECT_LT(q.inkOff, 0.01);
-      if (normals == NormalSource::Triangle) EXPECT_GT(q.spearman, 0.8);
+      if (normals == NormalSource::Triangle) {
+        EXPECT_GT(q.spearman, 0.8);
+      }
       EXPECT_LT(q.levelInk[0], q.levelInk[2]);
     }
 }

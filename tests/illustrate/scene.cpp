@@ -49,10 +49,11 @@ ParticleSet sampleParticles(const TriangleSoup& soup, const TriangleIndex& index
   const double spacing = std::sqrt(2.0 * total / (std::sqrt(3.0) * count));
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
-  Grid3 grid{spacing};
+  Grid3 grid{spacing, {}};
   ParticleSet ps;
   for (int k = 0; k < 6 * count; ++k) {
-    const size_t t = std::min(area.size() - 1, static_cast<size_t>(std::lower_bound(cdf.begin(), cdf.end(), uni(rng) * total) - cdf.begin()));
+    const auto drawn = std::lower_bound(cdf.begin(), cdf.end(), uni(rng) * total);
+    const size_t t = std::min(area.size() - 1, static_cast<size_t>(drawn - cdf.begin()));
     double a = uni(rng), b = uni(rng);
     if (a + b > 1.0) { a = 1.0 - a; b = 1.0 - b; }
     const Tri& f = soup.triangles[t];
