@@ -1,5 +1,5 @@
-// compare_fields: how the SPH direction field differs from the honest baselines
-// (issue 3): for each model, the mean angle between the SPH field and the projected
+// compare_fields: how the SPH direction field differs from two baseline fields:
+// for each model, the mean angle between the SPH field and the projected
 // gravity / principal curvature fields, and each field's smoothness (mean angle
 // between neighbouring particles' directions). Directions are line fields: angles
 // are taken modulo 180 degrees, in [0, 90].

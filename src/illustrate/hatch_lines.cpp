@@ -263,10 +263,10 @@ void LineHatcher::run() {
   const double s = ctx_.mm(p.spacing), c = ctx_.mm(p.crossSpacing);
   std::vector<Pass> passes;
   if (p.continuousTone) {
-    // Measured on sphere, torus, spot (tests/illustrate): the shadows darken by both
-    // families together rather than by crowding the direction lines (0.5 x spacing at
-    // theta2 before: lines that merged and ended often; hatch coherence 0.55 -> 0.58 on
-    // spot, 0.74 -> 0.72 on the sphere, at equal or better tone Spearman).
+    // The shadows darken by both families together rather than by crowding the
+    // direction lines: at 0.5 x spacing at theta2 the lines merge and end often
+    // (measured on sphere, torus, spot in tests/illustrate: hatch coherence 0.58
+    // against 0.55 on spot, 0.72 against 0.74 on the sphere, equal or better tone Spearman).
     passes = {{"hatch", Follow::Direction, 0.55 * s, 1.5 * s, 0.45 * s, ToneLevel::Midtone, 0, &out_.hatch, false},
               {"cross", Follow::Cross, c, c, 0.6 * c, ToneLevel::Shadow, 1, &out_.cross, false}};
   } else {

@@ -132,7 +132,7 @@ namespace {
 // The dart-throwing order: blocks of 2^kBlockBits grid cells a side (contiguous runs
 // of the Morton order) one after another, the candidates of a block in a seeded
 // random order. Random within a block keeps the adsorption unbiased; blocks in turn
-// keep memory local (a fully random order was 10x slower: a cache miss per neighbour).
+// keep memory local (a fully random order is 10x slower: a cache miss per neighbour).
 constexpr int kBlockBits = 3;
 
 BigVector<int> throwingOrder(const PointGrid& grid, const BigVector<int>& original, unsigned seed) {

@@ -4,9 +4,9 @@
 //
 // Yuksel's weight limiting (section 3.2: d^ = max(d, 2 r_min)) is left out: it is
 // meant for dense random input, while here the input is a dart-throwing set only a
-// few percent larger than the target (poissonDiskSample). Measured when the input
-// was the Loop vertices of unevenSphere(): with limiting, close pairs survived
-// (min/mean nearest-neighbour distance 0.17, 0.75 without).
+// few percent larger than the target (poissonDiskSample). Measured with the Loop
+// vertices of unevenSphere() as input: with limiting, close pairs survive (min/mean
+// nearest-neighbour distance 0.17, 0.75 without).
 
 #include <algorithm>
 #include <cmath>

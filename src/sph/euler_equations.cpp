@@ -27,8 +27,8 @@ namespace {
 
 constexpr long kBlock = 128;  // particles per call of the pair loops
 // Largest m_j W_ij store kept from the rates pass for XSPH (~365k particles at the default
-// skin; measured with scripts/bench.sh: kept, one force pass 15% faster at 100k, 10% at 300k,
-// 5% slower at 1M).
+// skin): keeping it makes a force pass 15% faster at 100k and 10% at 300k particles, but 5%
+// slower at 1M (scripts/bench.sh).
 constexpr size_t kKeptWeightsMax = size_t(128) << 20;
 static_assert(kPairBlock == pairs::kBlockWidth, "one block width for the lists and the pair loops");
 

@@ -2,9 +2,9 @@
 // Internal to the library (seeding, SPH solver, surface tracker): an allocator for large
 // arrays (megabytes at 20k particles, hundreds of MB at a million). On Linux, blocks of
 // 512 KB and more are 2 MB aligned, rounded up to whole 2 MB, and marked MADV_HUGEPAGE:
-// touching fresh 4 KB pages cost about 6 ns per byte on the benchmark VM (1.5 s per
-// 256 MB, page faults; ~12 us a fault), transparent huge pages 0.06 s. Contents and
-// results are unaffected.
+// touching fresh 4 KB pages costs about 6 ns per byte in page faults (1.5 s per 256 MB,
+// ~12 us a fault, measured), transparent huge pages 0.06 s. Contents and results are
+// unaffected.
 
 #include <atomic>
 #include <cstddef>

@@ -49,9 +49,9 @@ struct IllustrationParams {
                                   // cross lines from crossSpacing at theta2 to 0.6 x at 0 (hatch_lines.h)
                                   // (false: the paper's steps, spacing then spacing / 2)
   double testRatio = 0.5;         // d_test = testRatio x d_sep
-  double minLength = 3.0;         // no line shorter than this (1.5 before: many short fragments between
-                                  // converging lines; 3 raises spot hatch coherence 0.527 -> 0.545 at the
-                                  // same tone Spearman, 5 costs small features their tone)
+  double minLength = 3.0;         // no line shorter than this: shorter lengths leave many fragments
+                                  // between converging lines (spot hatch coherence 0.527 at 1.5, 0.545
+                                  // at 3, same tone Spearman); 5 costs small features their tone
   double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
   double lineStep = 0.3;          // drawing-space length of one integration step
   double taperLength = 1.0;       // the line width ramps from taperMin x pen to the full pen over this length

@@ -91,7 +91,7 @@ double poissonSpacing(double totalArea, int particles);
 // (index into soup.triangles), normal (surface.normal(triangle)), mass (rho0 = 1 x
 // area, model units^2; the solver rescales), spacing = sqrt(A / N) with A the soup's
 // total triangle area, velocity zero, density rho0, pressure zero; sphNormal empty.
-// Uniform (the seeding): the input is Loop-refined (same control mesh and
+// Uniform (the default): the input is Loop-refined (same control mesh and
 // OpenSubdiv path as Loop mode) to level uniformLoopLevel, so the coarsest region is
 // refined to about the target spacing; kUniformCandidates x particles candidates are
 // drawn uniformly by area over the REFINED triangles (seeded), thinned by dart

@@ -29,7 +29,6 @@ struct SphParams {
   Vec3 gravityDirection = Vec3(0, 0, -1);  // unit, model coords: set to the view direction
   KernelType kernel = KernelType::M5;
   bool sphNormals = false;      // also compute eq. (7)
-  // Added by sph (not in the lead's first contract):
   int kernelDimension = 2;      // kernel normalisation: 2 for a surface (SPH-NOTES), 1 or 3
   double neighbourSkin = 0.4;   // extra search radius / h; the list is rebuilt when a particle
                                 // has moved more than half of it since the last build (0: every step;
@@ -80,7 +79,7 @@ class SphSolver {
   std::unique_ptr<Impl> impl_;
 };
 
-// The honest baselines (no simulation): velocity replaced by the field.
+// The baselines (no simulation): velocity replaced by the field.
 // Projected gravity g - (g.n_T) n_T at each particle (magnitude <= |gravityDirection|).
 void projectedGravityField(ParticleSet& particles, const Vec3& gravityDirection);
 // Unit direction of the larger principal curvature (Rusinkiewicz 2004 per-vertex estimator on
