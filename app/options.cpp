@@ -19,7 +19,8 @@ std::vector<double> parseNumbers(const std::string& text, size_t n, const char* 
     num.imbue(std::locale::classic());
     double x;
     char rest;
-    if (!(num >> x) || (num >> rest) || !std::isfinite(x)) usage(std::string(option) + ": expected " + form + ", got '" + text + "'");
+    if (!(num >> x) || (num >> rest) || !std::isfinite(x))
+      usage(std::string(option) + ": expected " + form + ", got '" + text + "'");
     v.push_back(x);
   }
   if (v.size() != n) usage(std::string(option) + ": expected " + form + ", got '" + text + "'");
@@ -65,54 +66,104 @@ std::vector<hatch::LayerRole> parseLayers(const std::string& text) {
 
 void defineCameraOptions(CLI::App& app, CliOptions& o) {
   auto& c = o.params.camera;
-  app.add_option("--view", o.view, "Camera direction AZ,EL in degrees: azimuth about the up axis from +Z toward +X, elevation above the horizon")->capture_default_str();
+  app.add_option(
+         "--view", o.view,
+         "Camera direction AZ,EL in degrees: azimuth about the up axis from +Z toward +X, elevation above the horizon")
+      ->capture_default_str();
   app.add_option("--up", o.up, "Model up axis")->check(CLI::IsMember({"y", "z"}))->capture_default_str();
   app.add_option("--eye", o.eye, "Eye position X,Y,Z in model coordinates (overrides --view)");
   app.add_option("--target", o.target, "Look-at point X,Y,Z in model coordinates (default: bounding-box centre)");
   app.add_option("--fov", c.fovDeg, "Vertical field of view, degrees (perspective)")->capture_default_str();
   app.add_flag("--ortho", c.orthographic, "Orthographic projection instead of perspective");
-  app.add_option("--margin", c.margin, "Free border around the model, page units (negative: 5% of the shorter side)")->capture_default_str();
+  app.add_option("--margin", c.margin, "Free border around the model, page units (negative: 5% of the shorter side)")
+      ->capture_default_str();
   app.add_option("--size", o.size, "Page size W,H with unit mm, in or px")->capture_default_str();
   app.add_option("--dpi", o.dpi, "PNG resolution, dots per inch")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--camera-out", o.cameraOut, "Write the exact camera (view and projection matrices) as JSON to this file");
+  app.add_option("--camera-out", o.cameraOut,
+                 "Write the exact camera (view and projection matrices) as JSON to this file");
 }
 
 void defineSolverOptions(CLI::App& app, CliOptions& o) {
   auto& s = o.params.seed;
   auto& p = o.params.sph;
-  app.add_option("--particles", s.particles, "Target particle count")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--levels", s.levels, "Force this many Loop subdivision levels (negative: from --particles)")->capture_default_str();
-  app.add_option("--seeding", o.seeding, "Particle seeding: uniform (Loop + Poisson-disk thinning) or loop (the paper's refined vertices)")->check(CLI::IsMember({"uniform", "loop"}))->capture_default_str();
+  app.add_option("--particles", s.particles, "Target particle count")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--levels", s.levels, "Force this many Loop subdivision levels (negative: from --particles)")
+      ->capture_default_str();
+  app.add_option("--seeding", o.seeding,
+                 "Particle seeding: uniform (Loop + Poisson-disk thinning) or loop (the paper's refined vertices)")
+      ->check(CLI::IsMember({"uniform", "loop"}))
+      ->capture_default_str();
   app.add_option("--seed", s.seed, "Random seed for the seeding")->capture_default_str();
-  app.add_option("--field", o.field, "Direction field: sph (the fluid), projected (gravity projected on the surface), curvature (principal directions)")->check(CLI::IsMember({"sph", "projected", "curvature"}))->capture_default_str();
+  app.add_option("--field", o.field,
+                 "Direction field: sph (the fluid), projected (gravity projected on the surface), curvature (principal "
+                 "directions)")
+      ->check(CLI::IsMember({"sph", "projected", "curvature"}))
+      ->capture_default_str();
   app.add_option("--steps", p.steps, "SPH solver steps")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--dt", p.dt, "Time step, seconds (negative: CFL limit 0.25 h / c)")->capture_default_str();
-  app.add_option("--sound-speed", p.soundSpeed, "Speed of sound c, model units per second (negative: 10 x the expected speed)")->capture_default_str();
+  app.add_option("--sound-speed", p.soundSpeed,
+                 "Speed of sound c, model units per second (negative: 10 x the expected speed)")
+      ->capture_default_str();
   app.add_option("--rho0", p.rho0, "Reference density")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--smoothing", p.smoothing, "Smoothing length h as a multiple of the particle spacing")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--smoothing", p.smoothing, "Smoothing length h as a multiple of the particle spacing")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--xsph", p.xsph, "XSPH epsilon")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  app.add_option("--gravity", p.gravity, "Gravity magnitude, bounding-box diagonals per second squared (direction: the view)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--kernel", o.kernel, "SPH kernel: m5 (Morris quartic spline) or liu (Liu's quartic)")->check(CLI::IsMember({"m5", "liu"}))->capture_default_str();
-  app.add_option("--frames", o.params.frames, "Also write the drawing after every K solver steps (OUT-0010.svg, ...)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--threads", o.params.threads, "Threads for every parallel stage (0: all cores); the output does not depend on it")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--gravity", p.gravity,
+                 "Gravity magnitude, bounding-box diagonals per second squared (direction: the view)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--kernel", o.kernel, "SPH kernel: m5 (Morris quartic spline) or liu (Liu's quartic)")
+      ->check(CLI::IsMember({"m5", "liu"}))
+      ->capture_default_str();
+  app.add_option("--frames", o.params.frames, "Also write the drawing after every K solver steps (OUT-0010.svg, ...)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--threads", o.params.threads,
+                 "Threads for every parallel stage (0: all cores); the output does not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
   auto& i = o.params.illustration;
-  app.add_option("--style", o.style, "Strokes: lines (continuous evenly spaced hatching) or paper (short segments at particles)")->check(CLI::IsMember({"lines", "paper"}))->capture_default_str();
-  app.add_option("--normals", o.normals, "Normal for the cross field: triangle (n_T) or sph (eq. 7)")->check(CLI::IsMember({"triangle", "sph"}))->capture_default_str();
-  app.add_option("--light", o.light, "Light direction X,Y,Z toward the scene, model coordinates (default: along the view)");
+  app.add_option("--style", o.style,
+                 "Strokes: lines (continuous evenly spaced hatching) or paper (short segments at particles)")
+      ->check(CLI::IsMember({"lines", "paper"}))
+      ->capture_default_str();
+  app.add_option("--normals", o.normals, "Normal for the cross field: triangle (n_T) or sph (eq. 7)")
+      ->check(CLI::IsMember({"triangle", "sph"}))
+      ->capture_default_str();
+  app.add_option("--light", o.light,
+                 "Light direction X,Y,Z toward the scene, model coordinates (default: along the view)");
   app.add_option("--theta1", i.theta1, "Tone threshold: d above it is a highlight (no ink)")->capture_default_str();
-  app.add_option("--theta2", i.theta2, "Tone threshold: d below it is a shadow (cross-hatching)")->capture_default_str();
-  app.add_option("--silhouette-band", i.silhouetteBand, "d below it is a silhouette (thick strokes)")->capture_default_str();
-  app.add_option("--silhouette-width", i.silhouetteWidth, "Thick stroke width, mm (PDF/PNG)")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--silhouette-passes", i.silhouettePasses, "Parallel offset passes of a thick stroke (SVG, plotter)")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--theta2", i.theta2, "Tone threshold: d below it is a shadow (cross-hatching)")
+      ->capture_default_str();
+  app.add_option("--silhouette-band", i.silhouetteBand, "d below it is a silhouette (thick strokes)")
+      ->capture_default_str();
+  app.add_option("--silhouette-width", i.silhouetteWidth, "Thick stroke width, mm (PDF/PNG)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--silhouette-passes", i.silhouettePasses, "Parallel offset passes of a thick stroke (SVG, plotter)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--pen-width", i.penWidth, "Pen width, mm")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--spacing", i.spacing, "Line spacing in midtones, mm (lines style; shadows are denser)")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--segment-length", i.segmentLength, "Segment length, mm (paper style)")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--min-line", i.minLength, "Shortest hatching line, mm (lines style)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--min-stroke", o.params.minStroke, "Fragments shorter than this are dropped, mm")->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--layers", o.layers, "Layers to write, comma-separated: outline, hatch, cross, silhouette")->capture_default_str();
+  app.add_option("--spacing", i.spacing, "Line spacing in midtones, mm (lines style; shadows are denser)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--segment-length", i.segmentLength, "Segment length, mm (paper style)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--min-line", i.minLength, "Shortest hatching line, mm (lines style)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--min-stroke", o.params.minStroke, "Fragments shorter than this are dropped, mm")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--layers", o.layers, "Layers to write, comma-separated: outline, hatch, cross, silhouette")
+      ->capture_default_str();
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 find_package(benchmark CONFIG REQUIRED)
 add_executable(hatch_bench sph_bench.cpp bench_fixtures.cpp)
 target_include_directories(hatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/src/sph)  # neighbour search internals
-target_link_libraries(hatch_bench PRIVATE hatch_sph hatch_geometry benchmark::benchmark OpenMP::OpenMP_CXX hatch_warnings)
+target_link_libraries(hatch_bench PRIVATE hatch_sph hatch_geometry benchmark::benchmark OpenMP::OpenMP_CXX
+  hatch_warnings)
 if(TARGET hatch_seed)
   target_link_libraries(hatch_bench PRIVATE hatch_seed)
   target_compile_definitions(hatch_bench PRIVATE HATCH_BENCH_HAVE_SEED=1)

@@ -28,7 +28,8 @@ struct Fixture {
   TriangleSoup soup;
   TriangleIndex surface;
   ParticleSet particles;
-  explicit Fixture(long n) : soup(icosphere(surfaceLevel(n))), surface(soup), particles(fibonacciParticles(n, surface)) {}
+  explicit Fixture(long n)
+      : soup(icosphere(surfaceLevel(n))), surface(soup), particles(fibonacciParticles(n, surface)) {}
 };
 
 void solve(benchmark::State& state) {
@@ -49,7 +50,8 @@ void solve(benchmark::State& state) {
     benchmark::DoNotOptimize(solver.particles().velocity.data());
   }
   const double perStep = 1e3 / std::max(r.steps, 1);
-  state.counters["ms_step"] = benchmark::Counter((r.seconds_neighbours + r.seconds_forces + r.seconds_collision) * perStep);
+  state.counters["ms_step"] =
+      benchmark::Counter((r.seconds_neighbours + r.seconds_forces + r.seconds_collision) * perStep);
   state.counters["neigh_ms"] = r.seconds_neighbours * perStep;
   state.counters["forces_ms"] = r.seconds_forces * perStep;
   state.counters["collide_ms"] = r.seconds_collision * perStep;
@@ -117,7 +119,8 @@ void forces(benchmark::State& state) {
     xsphCorrection(s, nb, kernel, 1.0, 1.0, 0.5, ws);
     benchmark::DoNotOptimize(s.velocity.data());
   }
-  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(nb.index.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(nb.index.size()), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["blocks"] = static_cast<double>(nb.block.size()) / s.size();  // per particle (8 lanes each)
   state.counters["nbrs"] = static_cast<double>(nb.index.size()) / s.size();
 }
@@ -139,7 +142,8 @@ const long kSizes[] = {2600, 10000, 20000, 100000, 300000, 1000000};
 
 void registerAll() {
 #ifdef HATCH_BENCH_HAVE_SEED
-  for (long n : kSizes) benchmark::RegisterBenchmark("seed", seed)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
+  for (long n : kSizes)
+    benchmark::RegisterBenchmark("seed", seed)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();
 #endif
   for (long n : kSizes)
     benchmark::RegisterBenchmark("neighbours", neighbourSearch)->Arg(n)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -32,8 +32,10 @@ render fig3b-cross "$m3" $v3 --style paper --layers cross --theta1 1 --theta2 0.
 render fig3c-result "$m3" $v3
 
 # Figure 4: cross field from the SPH normal (eq. 7) vs the triangle normal, on a sphere
-render fig4a-sph-normal "$root/data/sphere.obj" --view 0,0 --style paper --layers cross --normals sph --theta1 1 --theta2 0.999 --silhouette-band 0.0005
-render fig4b-triangle-normal "$root/data/sphere.obj" --view 0,0 --style paper --layers cross --normals triangle --theta1 1 --theta2 0.999 --silhouette-band 0.0005
+render fig4a-sph-normal "$root/data/sphere.obj" --view 0,0 --style paper --layers cross --normals sph \
+  --theta1 1 --theta2 0.999 --silhouette-band 0.0005
+render fig4b-triangle-normal "$root/data/sphere.obj" --view 0,0 --style paper --layers cross --normals triangle \
+  --theta1 1 --theta2 0.999 --silhouette-band 0.0005
 
 # Figure 6: the four levels, added one at a time
 render fig6a-highlights "$root/data/sphere.obj" --view 0,0 --light -1,-1,-2 --layers outline
@@ -46,7 +48,8 @@ render fig6d-silhouettes "$root/data/sphere.obj" --view 0,0 --light -1,-1,-2
 for f in "$fig"/fig7-bitorus*.svg; do rsvg-convert -b white -o "${f%.svg}.png" "$f"; echo "figures: ${f%.svg}.png"; done
 
 # Figure 8: gallery, both styles
-for m in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply "$shared"/{bunny,fertility,kitten,maxplanck,fandisk,cow,elephant,dragon_nonmanifold}.*; do
+for m in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply \
+         "$shared"/{bunny,fertility,kitten,maxplanck,fandisk,cow,elephant,dragon_nonmanifold}.*; do
   [ -f "$m" ] || continue
   n="$(basename "${m%.*}")"
   [ "$n" = sphere ] && continue

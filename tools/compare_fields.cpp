@@ -44,7 +44,8 @@ double meanAngle(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return n ? sum / n : NAN;
 }
 
-using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, hatch::PointCloud>, hatch::PointCloud, 3>;
+using Tree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, hatch::PointCloud>, hatch::PointCloud, 3>;
 
 // Mean line angle between each particle's direction and its 6 nearest neighbours'.
 double smoothness(const std::vector<Vec3>& pos, const std::vector<Vec3>& dir) {
@@ -108,7 +109,9 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--steps") && i + 1 < argc) sph.steps = std::atoi(argv[++i]);
     else models.push_back(argv[i]);
   }
-  std::printf("| model | particles | SPH vs projected (deg) | SPH vs curvature (deg) | smoothness SPH | smoothness projected | smoothness curvature |\n");
+  std::printf(
+      "| model | particles | SPH vs projected (deg) | SPH vs curvature (deg) | smoothness SPH | smoothness projected | "
+      "smoothness curvature |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const auto& m : models) {
     try {

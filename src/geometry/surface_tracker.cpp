@@ -37,7 +37,8 @@ SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_
       backoff_(points, 0),
       builds_(points, 0),
       answers_(points, 0) {
-  if (!(reach > 0.0) || !std::isfinite(reach)) throw Error(Error::Kind::Usage, "", "SurfaceTracker: reach must be positive");
+  if (!(reach > 0.0) || !std::isfinite(reach))
+    throw Error(Error::Kind::Usage, "", "SurfaceTracker: reach must be positive");
 }
 
 SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {

@@ -137,7 +137,9 @@ int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int 
   if (ext.z() > ext[axis]) axis = 2;
   if (!(ext[axis] > 0.0)) return -1;
   const double lo = cbox.lo[axis], scale = kBins / ext[axis];
-  auto binOf = [&](const BuildItem& it) { return std::min(kBins - 1, static_cast<int>((it.centroid[axis] - lo) * scale)); };
+  auto binOf = [&](const BuildItem& it) {
+    return std::min(kBins - 1, static_cast<int>((it.centroid[axis] - lo) * scale));
+  };
   std::array<Box, kBins> boxes;
   std::array<int, kBins> counts{};
   for (int i = begin; i < end; ++i) {
@@ -346,7 +348,8 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
       const double h = leafPlane[i].dot(p - leafTris[i][0]);
       if (h * h > bound) continue;
       Vec3 bary;
-      const double d2 = (p - detail::closestOnTriangle(p, leafTris[i][0], leafTris[i][1], leafTris[i][2], &bary)).squaredNorm();
+      const double d2 =
+          (p - detail::closestOnTriangle(p, leafTris[i][0], leafTris[i][1], leafTris[i][2], &bary)).squaredNorm();
       if (d2 <= r2) out.emplace_back(std::sqrt(d2), leafIds[i]);
     }
   });
@@ -392,7 +395,8 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
     items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
     all.grow(b);
   }
-  if (n > 0) impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
+  if (n > 0)
+    impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
 }
 

@@ -48,7 +48,8 @@ void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t,
     keep[k] = lift <= allowed && ctx.visibility.visible(q, viewCos);
     if (!keep[k]) ++out.cut;
   }
-  for (auto [b, e] : keptRuns(keep)) out.segments.push_back({std::vector<Vec2>(pts.begin() + b, pts.begin() + e), layer});
+  for (auto [b, e] : keptRuns(keep))
+    out.segments.push_back({std::vector<Vec2>(pts.begin() + b, pts.begin() + e), layer});
 }
 
 ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {

@@ -72,13 +72,16 @@ std::vector<Vec3> reconcile(const std::string& path, const detail::Scan& scan, d
     disagree(std::to_string(raw.faces.size()) + " faces read, " + std::to_string(scan.faces) + " in the file");
   for (const auto& face : raw.faces)
     for (int v : face)
-      if (v < 0 || static_cast<size_t>(v) >= raw.positions.size()) disagree("face index " + std::to_string(v) + " out of range");
+      if (v < 0 || static_cast<size_t>(v) >= raw.positions.size())
+        disagree("face index " + std::to_string(v) + " out of range");
   if (scan.positions.empty()) return std::move(raw.positions);  // STL: OpenMesh's (float) positions
   if (raw.positions.size() != scan.positions.size())
-    disagree(std::to_string(raw.positions.size()) + " vertices read, " + std::to_string(scan.positions.size()) + " in the file");
+    disagree(std::to_string(raw.positions.size()) + " vertices read, " + std::to_string(scan.positions.size()) +
+             " in the file");
   for (size_t i = 0; i < raw.positions.size(); ++i) {
     const double tol = 1e-6 * std::max(1.0, scan.positions[i].cwiseAbs().maxCoeff());
-    if ((raw.positions[i] - scan.positions[i]).cwiseAbs().maxCoeff() > tol) disagree("vertex " + std::to_string(i) + " differs");
+    if ((raw.positions[i] - scan.positions[i]).cwiseAbs().maxCoeff() > tol)
+      disagree("vertex " + std::to_string(i) + " differs");
   }
   return scan.positions;
 }
@@ -101,8 +104,8 @@ struct TriHash {
 
 // Triangulates `faces` and keeps each triangle that is not degenerate and (with
 // `dropDuplicates`) not a repeat of an earlier one (same three indices, any order).
-std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<std::vector<int>>& faces, bool dropDuplicates,
-                                LoadReport& r) {
+std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<std::vector<int>>& faces,
+                                bool dropDuplicates, LoadReport& r) {
   std::vector<Tri> out, tris;
   out.reserve(faces.size());
   std::unordered_set<Tri, TriHash> seen;
@@ -138,7 +141,8 @@ TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadOpt
   const std::string bytes = readFile(path);
   const detail::Scan info = scan(path, format, bytes);
   if (info.faces == 0) failInput(path, "no faces");
-  detail::RawMesh raw = detail::readWithOpenMesh(path, info.normalized.empty() ? bytes : info.normalized, format, info.binary);
+  detail::RawMesh raw =
+      detail::readWithOpenMesh(path, info.normalized.empty() ? bytes : info.normalized, format, info.binary);
   TriangleSoup soup;
   soup.positions = reconcile(path, info, raw);
   LoadReport r;

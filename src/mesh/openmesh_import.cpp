@@ -39,7 +39,8 @@ class SoupImporter final : public OpenMesh::IO::BaseImporter {
   VertexHandle add_vertex(const Vec3d& p) override { return addVertex(Vec3(p[0], p[1], p[2])); }
   VertexHandle add_vertex() override { return addVertex(Vec3::Zero()); }
   void set_point(VertexHandle v, const Vec3f& p) override {
-    if (v.idx() >= 0 && static_cast<size_t>(v.idx()) < out_.positions.size()) out_.positions[v.idx()] = Vec3(p[0], p[1], p[2]);
+    if (v.idx() >= 0 && static_cast<size_t>(v.idx()) < out_.positions.size())
+      out_.positions[v.idx()] = Vec3(p[0], p[1], p[2]);
   }
   FaceHandle add_face(const VHandles& vs) override {
     std::vector<int> face;
@@ -119,7 +120,8 @@ RawMesh readWithOpenMesh(const std::string& path, const std::string& bytes, Mesh
   if (binary && format == MeshFormat::Stl) options += OpenMesh::IO::Options::Binary;
   std::istringstream in(bytes, std::ios::in | std::ios::binary);
   if (!OpenMesh::IO::IOManager().read(in, extensionOf(format), importer, options))
-    throw Error(Error::Kind::Input, path, std::string("OpenMesh's ") + extensionOf(format) + " reader rejected the file");
+    throw Error(Error::Kind::Input, path,
+                std::string("OpenMesh's ") + extensionOf(format) + " reader rejected the file");
   return mesh;
 }
 

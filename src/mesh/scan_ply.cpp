@@ -112,7 +112,8 @@ void locateProperties(const std::string& path, PlyHeader& h) {
     failInput(path, "PLY vertex element lacks an x, y or z property", h.bodyLine);
   const auto& fp = h.elements[h.faceElement].properties;
   for (size_t p = 0; p < fp.size(); ++p)
-    if (fp[p].isList && (fp[p].name == "vertex_indices" || fp[p].name == "vertex_index")) h.indices = static_cast<int>(p);
+    if (fp[p].isList && (fp[p].name == "vertex_indices" || fp[p].name == "vertex_index"))
+      h.indices = static_cast<int>(p);
   if (h.indices < 0) failInput(path, "PLY face element lacks a vertex_indices list", h.bodyLine);
 }
 
@@ -120,7 +121,8 @@ PlyHeader parsePlyHeader(const std::string& path, std::string_view bytes) {
   PlyHeader h;
   LineReader reader(bytes);
   std::string_view line;
-  if (!reader.next(line) || splitTokens(line) != std::vector<std::string_view>{"ply"}) failInput(path, "not a PLY file (no 'ply' magic line)", 1);
+  if (!reader.next(line) || splitTokens(line) != std::vector<std::string_view>{"ply"})
+    failInput(path, "not a PLY file (no 'ply' magic line)", 1);
   bool formatSeen = false, ended = false;
   while (!ended && reader.next(line)) {
     const long ln = reader.lineNumber();
@@ -156,7 +158,8 @@ void appendInt32(std::string& out, double value) {
 std::string recordName(const PlyElement& e, unsigned long long i) { return e.name + " " + std::to_string(i); }
 
 // ASCII body: one record per line, the exact number of values.
-void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan, std::string& faces) {
+void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan,
+                   std::string& faces) {
   LineReader reader(bytes.substr(h.bodyOffset));
   std::string_view line;
   const unsigned long long nv = h.elements[h.vertexElement].count;
@@ -168,8 +171,10 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
       while (t.empty() && reader.next(line)) t = splitTokens(line);
       const long ln = h.bodyLine + reader.lineNumber();
       if (t.empty())
-        failInput(path, "the header declares " + std::to_string(el.count) + " " + el.name + " records, the file ends after " +
-                            std::to_string(i), ln + 1);
+        failInput(path,
+                  "the header declares " + std::to_string(el.count) + " " + el.name + " records, the file ends after " +
+                      std::to_string(i),
+                  ln + 1);
       size_t k = 0;
       Vec3 p = Vec3::Zero();
       for (size_t q = 0; q < el.properties.size(); ++q) {
@@ -182,7 +187,8 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
         for (long long c = 0; c < n; ++c, ++k) {
           double value;
           if (k >= t.size()) failInput(path, recordName(el, i) + ": too few values", ln);
-          if (!parseDouble(t[k], value)) failInput(path, recordName(el, i) + ": '" + std::string(t[k]) + "' is not a number", ln);
+          if (!parseDouble(t[k], value))
+            failInput(path, recordName(el, i) + ": '" + std::string(t[k]) + "' is not a number", ln);
           if (isVertex && !prop.isList) {
             for (int a = 0; a < 3; ++a)
               if (h.xyz[a] == static_cast<int>(q)) { checkCoordinate(path, value, t[k], i, ln); p[a] = value; }
@@ -193,7 +199,10 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
           if (isIndices) appendInt32(faces, value);
         }
       }
-      if (k != t.size()) failInput(path, recordName(el, i) + ": expected " + std::to_string(k) + " values, found " + std::to_string(t.size()), ln);
+      if (k != t.size())
+        failInput(path,
+                  recordName(el, i) + ": expected " + std::to_string(k) + " values, found " + std::to_string(t.size()),
+                  ln);
       if (isVertex) scan.positions.push_back(p);
     }
   }
@@ -227,7 +236,8 @@ void truncated(const std::string& path, std::string_view bytes, const PlyElement
                       std::to_string(el.count) + ")", 0, static_cast<std::int64_t>(bytes.size()));
 }
 
-void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan, std::string& faces) {
+void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan,
+                    std::string& faces) {
   const bool big = h.format == PlyFormat::BinaryBE;
   const double nv = static_cast<double>(h.elements[h.vertexElement].count);
   size_t pos = h.bodyOffset;
@@ -242,7 +252,8 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
         if (prop.isList) {
           if (bytes.size() - pos < typeSize(prop.countType)) truncated(path, bytes, el, i);
           n = readBinary(bytes, pos, prop.countType, big);
-          if (n < 0 || n > INT32_MAX) failInput(path, recordName(el, i) + ": bad list length", 0, static_cast<std::int64_t>(pos));
+          if (n < 0 || n > INT32_MAX)
+            failInput(path, recordName(el, i) + ": bad list length", 0, static_cast<std::int64_t>(pos));
           pos += typeSize(prop.countType);
         }
         const size_t size = typeSize(prop.type);
@@ -258,8 +269,9 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
               p[a] = value;
             }
           if (isIndices && (value < 0 || value >= nv || value != std::floor(value)))
-            failInput(path, "face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(value)) +
-                                " out of range (" + std::to_string(h.elements[h.vertexElement].count) + " vertices)",
+            failInput(path,
+                      "face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(value)) +
+                          " out of range (" + std::to_string(h.elements[h.vertexElement].count) + " vertices)",
                       0, static_cast<std::int64_t>(pos));
           if (isIndices) appendInt32(faces, value);
         }
@@ -279,8 +291,8 @@ std::string normalizedPly(const std::vector<Vec3>& positions, size_t faceCount, 
   std::string out = std::string("ply\nformat ") +
                     (std::endian::native == std::endian::big ? "binary_big_endian" : "binary_little_endian") +
                     " 1.0\nelement vertex " + std::to_string(positions.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faceCount) +
-                    "\nproperty list int int vertex_indices\nend_header\n";
+                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
+                    std::to_string(faceCount) + "\nproperty list int int vertex_indices\nend_header\n";
   out.reserve(out.size() + 12 * positions.size() + faces.size());
   for (const Vec3& p : positions)
     for (int k = 0; k < 3; ++k) {

@@ -52,7 +52,8 @@ Scan scanBinaryStl(const std::string& path, std::string_view bytes, size_t n) {
     for (size_t c = 0; c < 9; ++c) {
       const float v = readF32(bytes, base + 4 * c);
       if (!std::isfinite(v))
-        failInput(path, "triangle " + std::to_string(t) + " has " + (std::isnan(v) ? "a NaN" : "an infinite") + " coordinate",
+        failInput(path,
+                  "triangle " + std::to_string(t) + " has " + (std::isnan(v) ? "a NaN" : "an infinite") + " coordinate",
                   0, static_cast<std::int64_t>(base + 4 * c));
     }
   }

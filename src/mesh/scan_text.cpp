@@ -210,7 +210,8 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
   if (!nextOffLine(reader, tokens)) failInput(path, "empty file");
   checkOffKeyword(path, tokens);
   // Counts: on the OFF line or the next line.
-  if (tokens.size() == 1 && !nextOffLine(reader, tokens)) failInput(path, "missing vertex/face counts", reader.lineNumber() + 1);
+  if (tokens.size() == 1 && !nextOffLine(reader, tokens))
+    failInput(path, "missing vertex/face counts", reader.lineNumber() + 1);
   size_t first = tokens[0].ends_with("OFF") ? 1 : 0;
   long long nv = -1, nf = -1, ne = 0;
   if (tokens.size() < first + 2 || !parseInt(tokens[first], nv) || !parseInt(tokens[first + 1], nf) ||
@@ -234,15 +235,18 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
       failInput(path, "the header declares " + std::to_string(nf) + " faces, the file ends after " + std::to_string(f),
                 reader.lineNumber() + 1);
     long long k = 0;
-    if (!parseInt(tokens[0], k) || k < 1) failInput(path, "face " + fs + ": " + quoted(tokens[0]) + " is not a vertex count", reader.lineNumber());
+    if (!parseInt(tokens[0], k) || k < 1)
+      failInput(path, "face " + fs + ": " + quoted(tokens[0]) + " is not a vertex count", reader.lineNumber());
     if (static_cast<long long>(tokens.size()) - 1 < k)
       failInput(path, "face " + fs + " declares " + std::to_string(k) + " vertices but lists " +
                           std::to_string(tokens.size() - 1), reader.lineNumber());
     out.append(tokens[0]);
     for (long long c = 1; c <= k; ++c) {
       long long index;
-      if (!parseInt(tokens[c], index)) failInput(path, "face " + fs + ": " + quoted(tokens[c]) + " is not a vertex index", reader.lineNumber());
-      if (index < 0 || index >= nv) indexOutOfRange(path, static_cast<size_t>(f), index, scan.vertices, reader.lineNumber());
+      if (!parseInt(tokens[c], index))
+        failInput(path, "face " + fs + ": " + quoted(tokens[c]) + " is not a vertex index", reader.lineNumber());
+      if (index < 0 || index >= nv)
+        indexOutOfRange(path, static_cast<size_t>(f), index, scan.vertices, reader.lineNumber());
       out.append(" ").append(tokens[c]);
     }
     out.append("\n");
@@ -251,8 +255,10 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
   // More records than the header declares: the counts are wrong (a vertex line
   // too many would otherwise have been read as a face).
   if (nextOffLine(reader, tokens))
-    failInput(path, "more records than the header declares (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
-                        " faces)", reader.lineNumber());
+    failInput(
+        path,
+        "more records than the header declares (" + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces)",
+        reader.lineNumber());
   return scan;
 }
 

@@ -33,7 +33,8 @@ struct Cell {
 
 struct CellHash {
   size_t operator()(const Cell& c) const {
-    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^ static_cast<size_t>(c.z * 83492791);
+    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^
+           static_cast<size_t>(c.z * 83492791);
   }
 };
 
@@ -98,7 +99,8 @@ WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance) {
     out.vertexMap[i] = match;
   }
   out.mesh.triangles.reserve(soup.triangles.size());
-  for (const Tri& t : soup.triangles) out.mesh.triangles.push_back({out.vertexMap[t[0]], out.vertexMap[t[1]], out.vertexMap[t[2]]});
+  for (const Tri& t : soup.triangles)
+    out.mesh.triangles.push_back({out.vertexMap[t[0]], out.vertexMap[t[1]], out.vertexMap[t[2]]});
   return out;
 }
 

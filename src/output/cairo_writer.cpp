@@ -156,7 +156,8 @@ std::string pdfBytes(const Drawing& drawing, const OutputOptions&) {
 std::string pngBytes(const Drawing& drawing, const OutputOptions& options) {
   detail::checkPage(drawing);
   if (!(std::isfinite(options.dpi) && options.dpi > 0))
-    throw Error(Error::Kind::Usage, "", "the PNG resolution must be positive (dpi " + std::to_string(options.dpi) + ")");
+    throw Error(Error::Kind::Usage, "",
+                "the PNG resolution must be positive (dpi " + std::to_string(options.dpi) + ")");
   const double scale = inchesPerUnit(drawing.unit) * options.dpi;  // pixels per drawing unit
   const int cols = pixelCount(drawing.width, scale, "the PNG width");
   const int rows = pixelCount(drawing.height, scale, "the PNG height");

@@ -19,7 +19,8 @@
 namespace hatch::detail {
 
 inline std::uint64_t mortonKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
-  return hatch::mortonKey(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy), static_cast<std::uint64_t>(iz));
+  return hatch::mortonKey(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy),
+                          static_cast<std::uint64_t>(iz));
 }
 
 inline std::uint64_t splitMix64(std::uint64_t x) {
@@ -48,7 +49,8 @@ inline void radixSortKeyed(BigVector<std::pair<std::uint64_t, int>>& a) {
     std::fill(slot.begin(), slot.end(), size_t(0));
 #pragma omp parallel for schedule(static) if(n >= kMinParallel)
     for (int b = 0; b < kBlocks; ++b)
-      for (long i = blockBegin(b); i < blockBegin(b + 1); ++i) ++slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))];
+      for (long i = blockBegin(b); i < blockBegin(b + 1); ++i)
+        ++slot[b * kBuckets + ((a[i].first >> shift) & (kBuckets - 1))];
     size_t sum = 0;  // exclusive prefix: digit-major, block-minor (stable)
     for (size_t d = 0; d < kBuckets; ++d)
       for (int b = 0; b < kBlocks; ++b) {
@@ -95,7 +97,8 @@ class PointGrid {
     order_.resize(n_);
     cellOf_.resize(n_);
 #pragma omp parallel for schedule(static) if(static_cast<long>(n_) >= kMinParallel)
-    for (long k = 0; k < static_cast<long>(n_); ++k) order_[k] = static_cast<int>(k), cellOf_[k] = from.cellOf_[from.order_[k]];
+    for (long k = 0; k < static_cast<long>(n_); ++k)
+      order_[k] = static_cast<int>(k), cellOf_[k] = from.cellOf_[from.order_[k]];
   }
   double cell() const { return cell_; }
   // Non-empty cells in Morton order: key and the range [cellBegin(c), cellBegin(c+1)) of order().

@@ -103,7 +103,8 @@ int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params) {
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
   // The smallest level with at least `particles` vertices, within the vertex cap.
   int level = 0;
-  while (loopVertexCount(control, level) < params.particles && loopVertexCount(control, level + 1) <= kMaxRefinedVertices)
+  while (loopVertexCount(control, level) < params.particles &&
+         loopVertexCount(control, level + 1) <= kMaxRefinedVertices)
     ++level;
   return level;
 }
@@ -137,7 +138,8 @@ namespace {
 ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
                      double totalArea) {
   const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
-  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
+  if (control.triangles.empty())
+    throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   const RefinedMesh refined = detail::loopRefineControl(control, chooseLoopLevel(control, params));
   const detail::BigVector<SurfacePoint> proj = projectOntoSurface(refined.positions, surface);
   const std::vector<double> area = vertexAreas(refined.triangles, proj);
@@ -152,10 +154,12 @@ ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, 
                         double totalArea) {
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
   if (params.particles > kMaxUniformParticles)
-    throw Error(Error::Kind::Usage, "", "seeding: at most " + std::to_string(kMaxUniformParticles) +
-                                            " particles in uniform mode (asked for " + std::to_string(params.particles) + ")");
+    throw Error(Error::Kind::Usage, "",
+                "seeding: at most " + std::to_string(kMaxUniformParticles) + " particles in uniform mode (asked for " +
+                    std::to_string(params.particles) + ")");
   const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
-  if (control.triangles.empty()) throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
+  if (control.triangles.empty())
+    throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   RefinedMesh refined = detail::loopRefineControl(control, uniformLoopLevel(control, params.particles, totalArea));
   const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles)};
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));

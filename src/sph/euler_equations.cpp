@@ -130,7 +130,8 @@ void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kern
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b) loops.rates(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
+  for (long b = 0; b < blocks; ++b)
+    loops.rates(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
   const double divScale = c * norm * h, pressureScale = h * c * c * norm;
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
@@ -171,7 +172,8 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
   const pairs::PairLoops& loops = copy ? *copy : pairs::pairLoops();
   const long blocks = (n + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
-  for (long b = 0; b < blocks; ++b) loops.xsph(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
+  for (long b = 0; b < blocks; ++b)
+    loops.xsph(src, kernelCode(kernel), b * kBlock, std::min(n, (b + 1) * kBlock), ws.sums.data());
   // v_i += eps sum_j 2 m_j / (rho_i + rho_j) (v_j - v_i) W_ij (Monaghan 1989; the paper's form is eps = 0.5).
   const double scale = eps * 2.0 * h * h * kernel.normalisation() * c;
 #pragma omp parallel for schedule(static)

@@ -29,7 +29,8 @@ double kernelConstant(KernelType type, int dim) {
 
 Kernel::Kernel(KernelType type, double h, int dim) : type_(type), dim_(dim), h_(h) {
   if (!(h > 0.0) || !std::isfinite(h))
-    throw Error(Error::Kind::Usage, "", "SPH kernel: smoothing length must be positive and finite, got " + std::to_string(h));
+    throw Error(Error::Kind::Usage, "",
+                "SPH kernel: smoothing length must be positive and finite, got " + std::to_string(h));
   if (dim < 1 || dim > 3)
     throw Error(Error::Kind::Usage, "", "SPH kernel: dimension must be 1, 2 or 3, got " + std::to_string(dim));
   invH_ = 1.0 / h;

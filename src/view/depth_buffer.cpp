@@ -174,7 +174,8 @@ TileBins binItems(int nItems, const ItemFn& item, int cols, int rows) {
     for (int y = b[1]; y <= b[3]; ++y)
       for (int x = b[0]; x <= b[2]; ++x) ++count[static_cast<size_t>(y) * tx + x + 1];
   for (size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-  if (count.back() > (size_t(1) << 30)) throw Error(Error::Kind::Runtime, "", "depth buffer: too many triangle-tile overlaps");
+  if (count.back() > (size_t(1) << 30))
+    throw Error(Error::Kind::Runtime, "", "depth buffer: too many triangle-tile overlaps");
   bins.start.assign(count.begin(), count.end());
   bins.entries.resize(count.back());
   std::vector<int> fill(bins.start.begin(), bins.start.end() - 1);

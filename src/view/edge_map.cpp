@@ -77,8 +77,9 @@ EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable) 
   auto other = [&](int s) { return std::max(all[s].from, all[s].to); };
 #pragma omp parallel for schedule(dynamic, 256)
   for (int v = 0; v < nv; ++v)
-    std::sort(order.begin() + start[v], order.begin() + start[v + 1],
-              [&](int x, int y) { return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri); });
+    std::sort(order.begin() + start[v], order.begin() + start[v + 1], [&](int x, int y) {
+      return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri);
+    });
   map.sides.reserve(all.size());
   for (int v = 0; v < nv; ++v) {
     auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];

@@ -195,7 +195,8 @@ std::vector<int> pairEnds(const std::vector<Piece>& pieces) {
     } else if (j - i > 2) {
       std::vector<std::tuple<double, int, int>> pairs;
       for (size_t a = i; a < j; ++a)
-        for (size_t b = a + 1; b < j; ++b) pairs.emplace_back(away(at[a].second).dot(away(at[b].second)), at[a].second, at[b].second);
+        for (size_t b = a + 1; b < j; ++b)
+          pairs.emplace_back(away(at[a].second).dot(away(at[b].second)), at[a].second, at[b].second);
       std::sort(pairs.begin(), pairs.end());
       for (const auto& [dot, ea, eb] : pairs)
         if (dot < -0.5 && partner[ea] < 0 && partner[eb] < 0) {
@@ -235,7 +236,8 @@ std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces) {
 
 }  // namespace
 
-Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth, const OutlineParams& params) {
+Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                  const OutlineParams& params) {
   if (!(params.sampleStep > 0) || !std::isfinite(params.sampleStep))
     throw Error(Error::Kind::Usage, "", "outline sample step must be positive");
   Layer layer = makeLayer(LayerRole::Outline, params.width);

@@ -118,8 +118,10 @@ void checkCameraContract(const std::string& extra) {
   const double corners[3][3] = {{-1, -0.5, 0.2}, {1.2, -0.3, -0.1}, {0.1, 1, 0}};
   for (auto& c : corners) {
     double e[4], clip[4];
-    for (int i = 0; i < 4; ++i) e[i] = view[4 * i] * c[0] + view[4 * i + 1] * c[1] + view[4 * i + 2] * c[2] + view[4 * i + 3];
-    for (int i = 0; i < 4; ++i) clip[i] = proj[4 * i] * e[0] + proj[4 * i + 1] * e[1] + proj[4 * i + 2] * e[2] + proj[4 * i + 3] * e[3];
+    for (int i = 0; i < 4; ++i)
+      e[i] = view[4 * i] * c[0] + view[4 * i + 1] * c[1] + view[4 * i + 2] * c[2] + view[4 * i + 3];
+    for (int i = 0; i < 4; ++i)
+      clip[i] = proj[4 * i] * e[0] + proj[4 * i + 1] * e[1] + proj[4 * i + 2] * e[2] + proj[4 * i + 3] * e[3];
     double x = (clip[0] / clip[3] + 1) * 0.5 * w, y = (1 - clip[1] / clip[3]) * 0.5 * h;
     double best = 1e9;
     for (auto& p : pts) best = std::min(best, std::hypot(p[0] - x, p[1] - y));

@@ -377,8 +377,9 @@ TEST(Paths, HundredThousandStrokesTravelUnderTwoPercentInkKept) {
   }
   layer = std::move(optimised);
   const PathStats after = measurePaths(layer);
-  std::printf("[ paths ] 100k strokes: %.3f s CPU (%.3f s wall), strokes %zu -> %zu, travel %.0f -> %.0f, ink %.1f -> %.1f\n",
-              seconds, wall, before.strokes, after.strokes, before.travel, after.travel, before.ink, after.ink);
+  std::printf(
+      "[ paths ] 100k strokes: %.3f s CPU (%.3f s wall), strokes %zu -> %zu, travel %.0f -> %.0f, ink %.1f -> %.1f\n",
+      seconds, wall, before.strokes, after.strokes, before.travel, after.travel, before.ink, after.ink);
   // Speed is printed, never asserted (shared, noisy machine): scripts/bench.sh measures it.
   EXPECT_LT(after.travel, 0.02 * before.travel);
   // Merging only bridges gaps below the tolerance: ink changes by < tol per joint

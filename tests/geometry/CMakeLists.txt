@@ -1,1 +1,3 @@
-hatch_test(geometry_test SOURCES triangle_index_test.cpp surface_tracker_test.cpp pruned_queries_test.cpp LIBS hatch_geometry OpenMP::OpenMP_CXX)
+hatch_test(geometry_test
+  SOURCES triangle_index_test.cpp surface_tracker_test.cpp pruned_queries_test.cpp
+  LIBS hatch_geometry OpenMP::OpenMP_CXX)

@@ -47,7 +47,8 @@ TEST(TriangleIndexNear, ReturnsExactlyTheTrianglesWithinTheRadius) {
       std::vector<int> want;
       for (size_t t = 0; t < m.soup.triangles.size(); ++t) {
         const Tri& f = m.soup.triangles[t];
-        const Vec3 c = closestPointOnTriangle(p, m.soup.positions[f[0]], m.soup.positions[f[1]], m.soup.positions[f[2]]);
+        const Vec3 c =
+            closestPointOnTriangle(p, m.soup.positions[f[0]], m.soup.positions[f[1]], m.soup.positions[f[2]]);
         if ((p - c).squaredNorm() <= radius * radius) want.push_back(static_cast<int>(t));
       }
       std::vector<int> got;
@@ -102,7 +103,8 @@ TEST(SurfaceTracker, AgreesWithTheIndexOnWalkingPointsOverTheMeshSuite) {
           const SurfacePoint want = index.closest(pts[i]);
           // Hints: none, the answer, or another triangle (any hint must leave the answer unchanged).
           const int nt = static_cast<int>(m.soup.triangles.size());
-          const int hint = step % 3 == 0 ? -1 : (step % 3 == 1 ? want.triangle : (want.triangle + 1 + static_cast<int>(i)) % nt);
+          const int hint =
+              step % 3 == 0 ? -1 : (step % 3 == 1 ? want.triangle : (want.triangle + 1 + static_cast<int>(i)) % nt);
           const SurfacePoint got = tracker.closest(i, pts[i], hint);
           ++queries;
           if (!same(got, want) && ++mismatches <= 3)
@@ -115,7 +117,8 @@ TEST(SurfaceTracker, AgreesWithTheIndexOnWalkingPointsOverTheMeshSuite) {
       // Dense parts (more than kCapacity triangles within reach) go to the BVH by design.
       if (stepRel < 1e-2) {
         EXPECT_GT(tracker.listAnswers(), queries / 4) << m.name << ": the lists are not used";
-        std::printf("[ info ] %s: %ld of %ld queries answered from the lists\n", m.name.c_str(), tracker.listAnswers(), queries);
+        std::printf("[ info ] %s: %ld of %ld queries answered from the lists\n", m.name.c_str(), tracker.listAnswers(),
+                    queries);
       }
     }
   }

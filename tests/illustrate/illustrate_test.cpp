@@ -282,7 +282,8 @@ TEST(Illustrate, ThickPassesAndTaper) {
   // Line ends taper to taperMin x pen.
   long tapered = 0;
   for (const Stroke& s : ill.hatch.strokes)
-    tapered += std::abs(s.widths.front() - p.taperMin * pen) < 1e-9 || std::abs(s.widths.back() - p.taperMin * pen) < 1e-9;
+    tapered +=
+        std::abs(s.widths.front() - p.taperMin * pen) < 1e-9 || std::abs(s.widths.back() - p.taperMin * pen) < 1e-9;
   EXPECT_GT(tapered, static_cast<long>(ill.hatch.strokes.size() * 3 / 4));
   p.silhouettePasses = 1;
   const Illustration one = illustrateScene(scene, p);

@@ -25,13 +25,15 @@ Image blur(const Image& in, int cols, int rows, double sigma) {
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {
       double acc = 0;
-      for (int i = std::max(-r, -x); i <= std::min(r, cols - 1 - x); ++i) acc += k[i + r] * in[static_cast<size_t>(y) * cols + x + i];
+      for (int i = std::max(-r, -x); i <= std::min(r, cols - 1 - x); ++i)
+        acc += k[i + r] * in[static_cast<size_t>(y) * cols + x + i];
       tmp[static_cast<size_t>(y) * cols + x] = acc;
     }
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {
       double acc = 0;
-      for (int i = std::max(-r, -y); i <= std::min(r, rows - 1 - y); ++i) acc += k[i + r] * tmp[static_cast<size_t>(y + i) * cols + x];
+      for (int i = std::max(-r, -y); i <= std::min(r, rows - 1 - y); ++i)
+        acc += k[i + r] * tmp[static_cast<size_t>(y + i) * cols + x];
       out[static_cast<size_t>(y) * cols + x] = acc;
     }
   return out;
@@ -133,7 +135,8 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
     for (size_t i = 1; i < st.points.size(); ++i) length += (st.points[i] - st.points[i - 1]).norm();
   q.meanStroke = ill.hatch.strokes.empty() ? 0.0 : length / ill.hatch.strokes.size() / params.unitsPerMm;
   // Ink off the silhouette: ink farther than one thick stroke width from the model.
-  const int R = static_cast<int>(std::ceil(std::max(params.silhouetteWidth, params.penWidth) * params.unitsPerMm * ppu)) + 1;
+  const int R =
+      static_cast<int>(std::ceil(std::max(params.silhouetteWidth, params.penWidth) * params.unitsPerMm * ppu)) + 1;
   double inkTotal = 0, inkOff = 0, inkOn = 0, area = 0;
   for (int y = 0; y < H; ++y)
     for (int x = 0; x < W; ++x) {
@@ -146,7 +149,9 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
       for (int dy = -R; dy <= R && !nearModel; ++dy)
         for (int dx = -R; dx <= R && !nearModel; ++dx) {
           const int xx = x + dx, yy = y + dy;
-          if (xx >= 0 && yy >= 0 && xx < W && yy < H && dx * dx + dy * dy <= R * R && mask[static_cast<size_t>(yy) * W + xx]) nearModel = true;
+          if (xx >= 0 && yy >= 0 && xx < W && yy < H && dx * dx + dy * dy <= R * R &&
+              mask[static_cast<size_t>(yy) * W + xx])
+            nearModel = true;
         }
       if (!nearModel) inkOff += v;
     }
@@ -171,7 +176,8 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
     q.coherence = coherence(img, mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
     Illustration hatchOnly;
     hatchOnly.hatch = ill.hatch;
-    q.hatchCoherence = coherence(inkImage(hatchOnly, scene.camera, ppu), mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
+    q.hatchCoherence =
+        coherence(inkImage(hatchOnly, scene.camera, ppu), mask, 2.0 * params.spacing * params.unitsPerMm * ppu);
   }
   // Mean raw ink per tone level of the Lambert cosine (headlight: cosine = 1 - darkness).
   double sum[4] = {0, 0, 0, 0}, cnt[4] = {0, 0, 0, 0};
@@ -189,8 +195,10 @@ Quality measure(const Scene& scene, const Illustration& ill, const IllustrationP
 std::string describe(const Quality& q) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
-                "spearman %.3f  ink_off %.4f  coherence %.3f (hatch %.3f)  stroke %.1f mm  ink_area %.3f  level_ink h %.3f m %.3f s %.3f sil %.3f",
-                q.spearman, q.inkOff, q.coherence, q.hatchCoherence, q.meanStroke, q.inkArea, q.levelInk[0], q.levelInk[1], q.levelInk[2], q.levelInk[3]);
+                "spearman %.3f  ink_off %.4f  coherence %.3f (hatch %.3f)  stroke %.1f mm  ink_area %.3f  level_ink h "
+                "%.3f m %.3f s %.3f sil %.3f",
+                q.spearman, q.inkOff, q.coherence, q.hatchCoherence, q.meanStroke, q.inkArea, q.levelInk[0],
+                q.levelInk[1], q.levelInk[2], q.levelInk[3]);
   return buf;
 }
 

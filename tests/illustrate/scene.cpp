@@ -41,7 +41,8 @@ ParticleSet sampleParticles(const TriangleSoup& soup, const TriangleIndex& index
   std::vector<double> area(soup.triangles.size());
   for (size_t t = 0; t < soup.triangles.size(); ++t) {
     const Tri& f = soup.triangles[t];
-    area[t] = 0.5 * (soup.positions[f[1]] - soup.positions[f[0]]).cross(soup.positions[f[2]] - soup.positions[f[0]]).norm();
+    area[t] =
+        0.5 * (soup.positions[f[1]] - soup.positions[f[0]]).cross(soup.positions[f[2]] - soup.positions[f[0]]).norm();
   }
   std::vector<double> cdf(area.size());
   std::partial_sum(area.begin(), area.end(), cdf.begin());

@@ -54,7 +54,8 @@ void checkMutants(const std::string& name, const std::string& bytes, int cases, 
       ++loaded;
     } catch (const Error& e) {
       if (e.cause().find("disagree") != std::string::npos || e.cause().find("rejected") != std::string::npos)
-        fs::copy_file(path, path + ".case" + std::to_string(c), fs::copy_options::overwrite_existing);  // kept to reproduce
+        fs::copy_file(path, path + ".case" + std::to_string(c),
+                      fs::copy_options::overwrite_existing);  // kept to reproduce
       ASSERT_EQ(e.kind(), Error::Kind::Input) << name << " case " << c << ": " << e.what();
       ASSERT_FALSE(e.cause().empty());
       // The validation pass, not OpenMesh, finds what is wrong: it names the line or offset.
@@ -91,11 +92,14 @@ std::string texturedObj(const TriangleSoup& s) {
 
 // A PLY with properties and elements OpenMesh's own reader mishandles.
 std::string richPly(const TriangleSoup& s) {
-  std::string o = "ply\nformat ascii 1.0\ncomment rich\nelement face " + std::to_string(s.triangles.size()) +
-                  "\nproperty uchar flags\nproperty list uchar uint vertex_indices\nelement vertex " +
-                  std::to_string(s.positions.size()) + "\nproperty float nx\nproperty double x\nproperty double y\n"
-                  "property double z\nproperty list uchar float uv\nelement edge 1\nproperty int a\nproperty int b\nend_header\n";
-  for (const Tri& t : s.triangles) o += "1 3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
+  std::string o =
+      "ply\nformat ascii 1.0\ncomment rich\nelement face " + std::to_string(s.triangles.size()) +
+      "\nproperty uchar flags\nproperty list uchar uint vertex_indices\nelement vertex " +
+      std::to_string(s.positions.size()) +
+      "\nproperty float nx\nproperty double x\nproperty double y\n"
+      "property double z\nproperty list uchar float uv\nelement edge 1\nproperty int a\nproperty int b\nend_header\n";
+  for (const Tri& t : s.triangles)
+    o += "1 3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) + "\n";
   for (const Vec3& p : s.positions) o += "0 " + num(p.x()) + " " + num(p.y()) + " " + num(p.z()) + " 2 0.5 0.25\n";
   return o + "0 1\n";
 }

@@ -46,16 +46,18 @@ void expectSameSoup(const TriangleSoup& expected, const TriangleSoup& got, const
   ASSERT_EQ(got.triangles.size(), expected.triangles.size()) << what;
   for (size_t i = 0; i < expected.positions.size(); ++i)
     ASSERT_EQ(got.positions[i], expected.positions[i]) << what << " vertex " << i;
-  for (size_t t = 0; t < expected.triangles.size(); ++t) ASSERT_EQ(got.triangles[t], expected.triangles[t]) << what << " face " << t;
+  for (size_t t = 0; t < expected.triangles.size(); ++t)
+    ASSERT_EQ(got.triangles[t], expected.triangles[t]) << what << " face " << t;
 }
 
 TEST(LoadMesh, RoundTripKeepsIndicesAndExactPositionsInIndexedFormats) {
   const std::string dir = tempDir("mesh-roundtrip");
-  for (const NamedMesh& m : {NamedMesh{"icosphere", icosphere(2), true}, NamedMesh{"torus", torus(1.0, 0.35, 12, 8), true},
-                             NamedMesh{"non_manifold", nonManifold(), false},
-                             NamedMesh{"soup", toSoup(icosphere(2)), false}}) {
+  for (const NamedMesh& m :
+       {NamedMesh{"icosphere", icosphere(2), true}, NamedMesh{"torus", torus(1.0, 0.35, 12, 8), true},
+        NamedMesh{"non_manifold", nonManifold(), false}, NamedMesh{"soup", toSoup(icosphere(2)), false}}) {
     for (const IndexedFormat& f : indexedFormats()) {
-      const std::string path = writeFixture(dir, m.name + "_" + f.name + f.ext, f.bytes(m.soup.positions, polygonsOf(m.soup)));
+      const std::string path =
+          writeFixture(dir, m.name + "_" + f.name + f.ext, f.bytes(m.soup.positions, polygonsOf(m.soup)));
       LoadReport r;
       TriangleSoup got = loadMesh(path, &r);
       expectSameSoup(m.soup, got, m.name + " as " + f.name);
@@ -79,8 +81,9 @@ std::vector<std::array<Vec3, 3>> cornersAsFloat(const TriangleSoup& s) {
 
 TEST(LoadMesh, StlAsciiAndBinaryKeepEveryTriangleInOrderAndShareEqualPositions) {
   const std::string dir = tempDir("mesh-stl");
-  for (const NamedMesh& m : {NamedMesh{"icosphere", icosphere(2), true}, NamedMesh{"non_manifold", nonManifold(), false},
-                             NamedMesh{"soup", toSoup(icosphere(2)), false}}) {
+  for (const NamedMesh& m :
+       {NamedMesh{"icosphere", icosphere(2), true}, NamedMesh{"non_manifold", nonManifold(), false},
+        NamedMesh{"soup", toSoup(icosphere(2)), false}}) {
     for (int binary = 0; binary < 2; ++binary) {
       const std::string path = writeFixture(dir, m.name + (binary ? "_bin.stl" : "_ascii.stl"),
                                             binary ? stlBinaryBytes(m.soup) : stlAsciiText(m.soup));
@@ -109,7 +112,8 @@ TEST(LoadMesh, FinAndBowTieSurviveWithTheirOriginalIndices) {
   const Tri fin = nm.triangles[320], bow0 = nm.triangles[321], bow1 = nm.triangles[322];
   const std::string dir = tempDir("mesh-nonmanifold");
   for (const IndexedFormat& f : indexedFormats()) {
-    TriangleSoup got = loadMesh(writeFixture(dir, std::string("nm_") + f.name + f.ext, f.bytes(nm.positions, polygonsOf(nm))));
+    TriangleSoup got =
+        loadMesh(writeFixture(dir, std::string("nm_") + f.name + f.ext, f.bytes(nm.positions, polygonsOf(nm))));
     ASSERT_EQ(got.triangles.size(), 323u) << f.name;
     EXPECT_EQ(got.triangles[320], fin);
     EXPECT_EQ(got.triangles[321], bow0);
@@ -131,7 +135,8 @@ TEST(LoadMesh, PolygonsAreTriangulatedWithTheirWindingAndArea) {
   // A unit quad, a regular pentagon and a non-convex L-shaped hexagon of area 3, all in z = 0, counter-clockwise.
   std::vector<Vec3> v = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
   for (int k = 0; k < 5; ++k) v.emplace_back(3 + std::cos(2 * M_PI * k / 5), std::sin(2 * M_PI * k / 5), 0);
-  for (const Vec3& p : std::vector<Vec3>{{10, 0, 0}, {12, 0, 0}, {12, 1, 0}, {11, 1, 0}, {11, 2, 0}, {10, 2, 0}}) v.push_back(p);
+  for (const Vec3& p : std::vector<Vec3>{{10, 0, 0}, {12, 0, 0}, {12, 1, 0}, {11, 1, 0}, {11, 2, 0}, {10, 2, 0}})
+    v.push_back(p);
   const Polygons polys = {{0, 1, 2, 3}, {4, 5, 6, 7, 8}, {9, 10, 11, 12, 13, 14}};
   const double areas[] = {1.0, 2.5 * std::sin(2 * M_PI / 5), 3.0};
   const std::string dir = tempDir("mesh-polygons");
@@ -154,7 +159,8 @@ TEST(LoadMesh, PolygonsAreTriangulatedWithTheirWindingAndArea) {
 TEST(LoadMesh, PolygonsInAnyPlaneAndWithFlatCornersTriangulateWithoutLosingArea) {
   // The L-shaped hexagon (area 3) and a unit square with its edge midpoints (flat corners, area 1),
   // each forwards and backwards, rotated into a tilted plane.
-  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(2.0, Vec3::UnitX())).toRotationMatrix();
+  const Eigen::Matrix3d rot =
+      (Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()) * Eigen::AngleAxisd(2.0, Vec3::UnitX())).toRotationMatrix();
   const std::vector<std::vector<Vec2>> shapes = {
       {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}},
       {{0, 0}, {0.5, 0}, {1, 0}, {1, 0.5}, {1, 1}, {0.5, 1}, {0, 1}, {0, 0.5}}};
@@ -207,7 +213,9 @@ TEST(LoadMesh, SpotControlMeshTriangulatesIntoAClosedConsistentlyWoundSurface) {
     EXPECT_EQ(n, 1) << e.first << "-" << e.second;
     EXPECT_EQ(directed.count({e.second, e.first}), 1u) << e.first << "-" << e.second;
   }
-  EXPECT_EQ(static_cast<long>(s.positions.size()) - static_cast<long>(directed.size() / 2) + static_cast<long>(s.triangles.size()), 2);
+  EXPECT_EQ(static_cast<long>(s.positions.size()) - static_cast<long>(directed.size() / 2) +
+                static_cast<long>(s.triangles.size()),
+            2);
 }
 
 TEST(LoadMesh, DegenerateAndDuplicateFacesAreDroppedAndCounted) {
@@ -246,7 +254,8 @@ TEST(LoadMesh, StlDropsDegenerateAndDuplicateFacets) {
   const std::string dir = tempDir("mesh-stl-drops");
   for (int binary = 0; binary < 2; ++binary) {
     LoadReport r;
-    TriangleSoup got = loadMesh(writeFixture(dir, binary ? "d_bin.stl" : "d_ascii.stl", binary ? stlBinaryBytes(s) : stlAsciiText(s)), &r);
+    TriangleSoup got = loadMesh(
+        writeFixture(dir, binary ? "d_bin.stl" : "d_ascii.stl", binary ? stlBinaryBytes(s) : stlAsciiText(s)), &r);
     EXPECT_EQ(got.triangles.size(), 2u);
     EXPECT_EQ(r.facesRead, 5u);
     EXPECT_EQ(r.degenerateDropped, 2u);
@@ -290,7 +299,8 @@ TEST(LoadMesh, ObjExtrasAndOffVariantsRead) {
   EXPECT_EQ(a.triangles[0], (Tri{0, 1, 2}));
   EXPECT_EQ(r.degenerateDropped, 1u);
   // A comment glued to a statement: OpenMesh alone reads "#4" as index -1.
-  TriangleSoup c = loadMesh(writeFixture(dir, "comment.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 #4\nf 2 4 3#\n"));
+  TriangleSoup c =
+      loadMesh(writeFixture(dir, "comment.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3 #4\nf 2 4 3#\n"));
   ASSERT_EQ(c.triangles.size(), 2u);
   EXPECT_EQ(c.triangles[0], (Tri{0, 1, 2}));
   EXPECT_EQ(c.triangles[1], (Tri{1, 3, 2}));
@@ -326,7 +336,8 @@ TEST(LoadMesh, PlyWithExtraPropertiesAndElements) {
   const std::string dir = tempDir("mesh-ply-extra");
   const std::string ply =
       "ply\nformat ascii 1.0\nobj_info test\nelement vertex 4\nproperty float nx\nproperty float x\nproperty float y\n"
-      "property float z\nproperty uchar red\nelement face 2\nproperty uchar flags\nproperty list uchar uint vertex_indices\n"
+      "property float z\nproperty uchar red\nelement face 2\nproperty uchar flags\nproperty list uchar uint "
+      "vertex_indices\n"
       "end_header\n9 0 0 0 1\n9 1 0 0 2\n9 0 1 0 3\n9 1 1 0.5 4\n7 3 0 1 2\n7 3 1 3 2\n";
   TriangleSoup s = loadMesh(writeFixture(dir, "extra.ply", ply));
   ASSERT_EQ(s.triangles.size(), 2u);

@@ -108,7 +108,9 @@ inline std::string stlAsciiText(const TriangleSoup& s) {
   o << "solid fixture\n";
   for (const Tri& t : s.triangles) {
     o << "  facet normal 0 0 0\n    outer loop\n";
-    for (int i : t) o << "      vertex " << num(s.positions[i].x()) << " " << num(s.positions[i].y()) << " " << num(s.positions[i].z()) << "\n";
+    for (int i : t)
+      o << "      vertex " << num(s.positions[i].x()) << " " << num(s.positions[i].y()) << " "
+        << num(s.positions[i].z()) << "\n";
     o << "    endloop\n  endfacet\n";
   }
   o << "endsolid fixture\n";

@@ -79,7 +79,8 @@ TEST(Atomic, MissingDirectoryThrowsAndCreatesNothing) {
   const std::string dir = test::tempDir("atomic-missing");
   for (const char* name : {"/no/such/dir/out.svg", "/no/out.pdf", "/no/out.png"}) {
     const std::string path = dir + name;
-    const std::string msg = expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+    const std::string msg =
+        expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
     EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
   }
   EXPECT_TRUE(listDir(dir).empty());

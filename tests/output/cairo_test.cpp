@@ -199,7 +199,10 @@ TEST(Pdf, MetadataSurvivesInvalidUtf8AndSpecialCharacters) {
   d.title = std::string("bad\xff\xfe title \x01 (paren) \\ ok\xc3\xa9");
   const std::string dir = test::tempDir("pdf-meta");
   writeDrawing(d, dir + "/m.pdf", OutputOptions{});
-  ASSERT_EQ(std::system(("printf '\\n' > '" + dir + "/info.txt' && pdfinfo '" + dir + "/m.pdf' >> '" + dir + "/info.txt'").c_str()), 0);
+  ASSERT_EQ(
+      std::system(
+          ("printf '\\n' > '" + dir + "/info.txt' && pdfinfo '" + dir + "/m.pdf' >> '" + dir + "/info.txt'").c_str()),
+      0);
   const std::string info = readFile(dir + "/info.txt");
   // pdfinfo prints "Key:   value" lines
   const auto field = [&](const std::string& key) {

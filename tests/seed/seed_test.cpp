@@ -124,7 +124,8 @@ void expectValidParticles(const ParticleSet& ps, const TriangleSoup& soup, const
     const int t = ps.triangle[i];
     ASSERT_TRUE(t >= 0 && static_cast<size_t>(t) < soup.triangles.size()) << name;
     const Tri& f = soup.triangles[t];
-    const Vec3 q = closestPointOnTriangle(ps.position[i], soup.positions[f[0]], soup.positions[f[1]], soup.positions[f[2]]);
+    const Vec3 q =
+        closestPointOnTriangle(ps.position[i], soup.positions[f[0]], soup.positions[f[1]], soup.positions[f[2]]);
     worst = std::max(worst, (q - ps.position[i]).norm());          // on its own triangle
     worst = std::max(worst, index.closest(ps.position[i]).distance);  // on the surface
     EXPECT_EQ(ps.normal[i], index.normal(t));
@@ -167,7 +168,8 @@ double halfDensityRatio(const ParticleSet& ps, const TriangleSoup& s) {
   double areaOf[2] = {0, 0}, count[2] = {0, 0};
   for (size_t t = 0; t < s.triangles.size(); ++t) {
     const Tri& f = s.triangles[t];
-    areaOf[side(int(t))] += 0.5 * (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]).norm();
+    areaOf[side(int(t))] +=
+        0.5 * (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]).norm();
   }
   for (int t : ps.triangle) count[side(t)] += 1;
   const double d0 = count[0] / areaOf[0], d1 = count[1] / areaOf[1];

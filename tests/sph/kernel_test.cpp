@@ -168,9 +168,10 @@ void referenceStep(const PairCase& c, std::vector<double>& drho, std::vector<Vec
       Vec3 g = c.kernel.gradient(s.position[i] - s.position[j]);
       g -= g.dot(ni) * ni;
       drho[i] += s.density[i] * s.mass[j] / s.density[j] * (s.velocity[i] - s.velocity[j]).dot(g);
-      accel[i] -= s.mass[j] * (s.pressure[i] / (s.density[i] * s.density[i]) + s.pressure[j] / (s.density[j] * s.density[j])) * g;
-      xsph[i] += 2.0 * s.mass[j] / (s.density[i] + s.density[j]) * c.kernel.value((s.position[i] - s.position[j]).norm()) *
-                 (s.velocity[j] - s.velocity[i]);
+      accel[i] -= s.mass[j] *
+                  (s.pressure[i] / (s.density[i] * s.density[i]) + s.pressure[j] / (s.density[j] * s.density[j])) * g;
+      xsph[i] += 2.0 * s.mass[j] / (s.density[i] + s.density[j]) *
+                 c.kernel.value((s.position[i] - s.position[j]).norm()) * (s.velocity[j] - s.velocity[i]);
     }
   }
 }
@@ -235,8 +236,10 @@ TEST(PairLoops, PrecisionFollowsTheBlockSpanAcrossDistantParts) {
     double span = 0;  // the widest block, in h
     for (size_t j = 0; j < ws.px.size(); ++j)
       span = std::max({span, std::abs(double(ws.px[j])), std::abs(double(ws.py[j])), std::abs(double(ws.pz[j]))});
-    std::printf("[ info ] two spheres %g radii apart, widest block %.0f h: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
-                apart, span, e.drho, e.accel, e.xsph);
+    std::printf(
+        "[ info ] two spheres %g radii apart, widest block %.0f h: max error / rms: drho/dt %.2g, accel %.2g, xsph "
+        "%.2g\n",
+        apart, span, e.drho, e.accel, e.xsph);
     const double bound = 1e-5 + 1e-7 * span;
     EXPECT_GT(span, 100.0) << "no block spans the two spheres: the case tests nothing";
     EXPECT_LT(e.drho, bound);
@@ -264,8 +267,10 @@ TEST(PairLoops, CompactSlotsKeepThePrecisionAcrossDistantParts) {
     c.nb = findNeighbours(c.s.position, c.kernel.support() + 0.25 * h, ws.slotOf);
     const PairErrors e = pairErrors(c, 10.0, ws);
     const double slots = static_cast<double>(ws.x.size()) / c.s.size();
-    std::printf("[ info ] two spheres %g radii apart, %.3f slots per particle: max error / rms: drho/dt %.2g, accel %.2g, xsph %.2g\n",
-                apart, slots, e.drho, e.accel, e.xsph);
+    std::printf(
+        "[ info ] two spheres %g radii apart, %.3f slots per particle: max error / rms: drho/dt %.2g, accel %.2g, xsph "
+        "%.2g\n",
+        apart, slots, e.drho, e.accel, e.xsph);
     EXPECT_LT(e.drho, 1e-5);
     EXPECT_LT(e.accel, 1e-5);
     EXPECT_LT(e.xsph, 1e-5);

@@ -38,8 +38,8 @@ std::string svgString(const Drawing& drawing, const OutputOptions& options);
 // physical size x options.dpi) file contents, drawn with cairo: round caps and
 // joins; per-point widths drawn segment by segment with each segment's average
 // width (grouped in steps of 1% of the pen width). PDF: one path per layer and
-// width group; PNG/raster: the same, stroked 256 sub-paths at a time (speed). The PDF has no creation date (byte-identical run to run) and carries the
-// title and description as Title and Subject metadata.
+// width group; PNG/raster: the same, stroked 256 sub-paths at a time (speed). The PDF has no creation date
+// (byte-identical run to run) and carries the title and description as Title and Subject metadata.
 std::string pdfBytes(const Drawing& drawing, const OutputOptions& options);
 std::string pngBytes(const Drawing& drawing, const OutputOptions& options);
 // Writes `text` to `path` atomically (used for --camera-out too): a temporary

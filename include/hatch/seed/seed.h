@@ -105,17 +105,14 @@ double poissonSpacing(double totalArea, int particles);
 // together but compresses the set where the refined surface bends away from a
 // coarse input face: on icosphere(1) at 15000 particles (refined vertices up to 2.7
 // spacings off the input) the minimum NN distance drops from 0.58 d to 0.53 d, and
-// the uneven sphere's halves differ by 3% in density (1% without Loop), seed_test. Mass rho0 x A / N, A the INPUT area (the set is even, so
-// every particle covers about the same area). Loop: every vertex of the Loop
-// level chosen by chooseLoopLevel, projected with surface.closest; mass rho0 x a
-// third of the incident refined-triangle areas (on the projected positions).
-// Particles come in the Morton (Z-curve) order of their positions (cells about one
-// spacing wide), so spatial neighbours are close in memory.
-// `surface` must be built from `soup`. Deterministic for a given params.seed, for any
-// OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with
-// area), or (both modes) if OpenSubdiv rejects the welded topology, Error(Usage) if particles < 1 (Uniform, or Loop with levels < 0), if
-// particles > kMaxUniformParticles in Uniform mode, or if a forced Loop level exceeds
-// kMaxRefinedVertices.
+// the uneven sphere's halves differ by 3% in density (1% without Loop), seed_test. Mass rho0 x A / N, A the INPUT area
+// (the set is even, so every particle covers about the same area). Loop: every vertex of the Loop level chosen by
+// chooseLoopLevel, projected with surface.closest; mass rho0 x a third of the incident refined-triangle areas (on the
+// projected positions). Particles come in the Morton (Z-curve) order of their positions (cells about one spacing wide),
+// so spatial neighbours are close in memory. `surface` must be built from `soup`. Deterministic for a given
+// params.seed, for any OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with area), or
+// (both modes) if OpenSubdiv rejects the welded topology, Error(Usage) if particles < 1 (Uniform, or Loop with levels <
+// 0), if particles > kMaxUniformParticles in Uniform mode, or if a forced Loop level exceeds kMaxRefinedVertices.
 ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params);
 
 }  // namespace hatch

@@ -40,7 +40,9 @@ class Kernel {
 
   // W(r) for r >= 0; zero for r >= support(). Branch-free (each piece clamped at zero),
   // so the SPH loops stay free of unpredictable branches.
-  double value(double r) const { return type_ == KernelType::M5 ? valueOf<KernelType::M5>(r) : valueOf<KernelType::Liu>(r); }
+  double value(double r) const {
+    return type_ == KernelType::M5 ? valueOf<KernelType::M5>(r) : valueOf<KernelType::Liu>(r);
+  }
   // value(r) for a kernel type known at compile time (lets the SPH pair loops vectorise).
   template <KernelType T>
   double valueOf(double r) const {

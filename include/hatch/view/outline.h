@@ -46,6 +46,7 @@ struct OutlineParams {
 // boundary edges (and non-manifold edges), clipped to their visible parts.
 // `depth` must have been built from the same soup and camera (triangle indices are
 // the soup's). Throws Error(Usage) on a non-positive sampleStep.
-Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth, const OutlineParams& params);
+Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                  const OutlineParams& params);
 
 }  // namespace hatch
