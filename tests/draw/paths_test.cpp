@@ -372,7 +372,9 @@ TEST(Paths, HundredThousandStrokesTravelUnderTwoPercentInkKept) {
     optimizePaths(copy, PathParams{});
     seconds = std::min(seconds, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     wall = std::min(wall, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (run > 0) ASSERT_EQ(copy.strokes.size(), optimised.strokes.size());
+    if (run > 0) {
+      ASSERT_EQ(copy.strokes.size(), optimised.strokes.size());
+    }
     optimised = std::move(copy);
   }
   layer = std::move(optimised);
