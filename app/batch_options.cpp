@@ -11,8 +11,6 @@
 
 namespace {
 
-[[noreturn]] void usage(const std::string& why) { throw hatch::Error(hatch::Error::Kind::Usage, "", why); }
-
 std::vector<std::string> splitList(const std::string& text, char sep) {
   std::vector<std::string> items;
   std::stringstream in(text);
@@ -36,11 +34,12 @@ std::vector<std::string> outputPaths(const std::string& output, const std::strin
   std::vector<std::string> paths;
   for (const std::string& format : splitList(formats, ',')) {
     if (format != "svg" && format != "pdf" && format != "png")
-      usage("--format: unknown format '" + format + "' (use svg, pdf, png)");
+      hatch::usageError("--format: unknown format '" + format + "' (use svg, pdf, png)");
     std::string path = base.string() + "." + format;
-    if (std::find(paths.begin(), paths.end(), path) != paths.end()) usage("--format: '" + format + "' given twice");
+    if (std::find(paths.begin(), paths.end(), path) != paths.end())
+      hatch::usageError("--format: '" + format + "' given twice");
     paths.push_back(path);
   }
-  if (paths.empty()) usage("--format: name at least one format");
+  if (paths.empty()) hatch::usageError("--format: name at least one format");
   return paths;
 }

@@ -8,8 +8,6 @@
 
 namespace {
 
-[[noreturn]] void usage(const std::string& why) { throw hatch::Error(hatch::Error::Kind::Usage, "", why); }
-
 // "a,b,c" -> n finite numbers, or a usage error naming the option.
 std::vector<double> parseNumbers(const std::string& text, size_t n, const char* option, const char* form) {
   std::vector<double> v;
@@ -20,10 +18,10 @@ std::vector<double> parseNumbers(const std::string& text, size_t n, const char* 
     double x;
     char rest;
     if (!(num >> x) || (num >> rest) || !std::isfinite(x))
-      usage(std::string(option) + ": expected " + form + ", got '" + text + "'");
+      hatch::usageError(std::string(option) + ": expected " + form + ", got '" + text + "'");
     v.push_back(x);
   }
-  if (v.size() != n) usage(std::string(option) + ": expected " + form + ", got '" + text + "'");
+  if (v.size() != n) hatch::usageError(std::string(option) + ": expected " + form + ", got '" + text + "'");
   return v;
 }
 
@@ -44,7 +42,7 @@ hatch::PageParams parseSize(const std::string& text) {
     }
   }
   auto v = parseNumbers(body, 2, "--size", "W,H with a unit (mm, in, px)");
-  if (!(v[0] > 0 && v[1] > 0)) usage("--size: width and height must be positive, got '" + text + "'");
+  if (!(v[0] > 0 && v[1] > 0)) hatch::usageError("--size: width and height must be positive, got '" + text + "'");
   page.width = v[0];
   page.height = v[1];
   return page;
@@ -58,9 +56,9 @@ std::vector<hatch::LayerRole> parseLayers(const std::string& text) {
     else if (name == "hatch") roles.push_back(hatch::LayerRole::Hatch);
     else if (name == "cross") roles.push_back(hatch::LayerRole::Cross);
     else if (name == "silhouette") roles.push_back(hatch::LayerRole::Silhouette);
-    else usage("--layers: unknown layer '" + name + "' (use outline, hatch, cross, silhouette)");
+    else hatch::usageError("--layers: unknown layer '" + name + "' (use outline, hatch, cross, silhouette)");
   }
-  if (roles.empty()) usage("--layers: name at least one layer");
+  if (roles.empty()) hatch::usageError("--layers: name at least one layer");
   return roles;
 }
 
@@ -188,11 +186,11 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   p.camera.up = o.up[0];
   if (!o.eye.empty()) p.camera.eye = parseVec3(o.eye, "--eye");
   if (!o.target.empty()) p.camera.target = parseVec3(o.target, "--target");
-  if (p.camera.target && !p.camera.eye) usage("--target needs --eye");
+  if (p.camera.target && !p.camera.eye) hatch::usageError("--target needs --eye");
   p.page = parseSize(o.size);
   if (!o.light.empty()) {
     p.illustration.light = parseVec3(o.light, "--light");
-    if (p.illustration.light->norm() == 0) usage("--light: the direction must not be zero");
+    if (p.illustration.light->norm() == 0) hatch::usageError("--light: the direction must not be zero");
   }
   p.seed.mode = o.seeding == "loop" ? hatch::SeedingMode::Loop : hatch::SeedingMode::Uniform;
   p.sph.kernel = o.kernel == "liu" ? hatch::KernelType::Liu : hatch::KernelType::M5;

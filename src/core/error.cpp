@@ -25,4 +25,6 @@ Error::Error(Kind kind, std::string file, std::string cause, long line, std::int
       line_(line),
       offset_(offset) {}
 
+void usageError(const std::string& cause) { throw Error(Error::Kind::Usage, "", cause); }
+
 }  // namespace hatch

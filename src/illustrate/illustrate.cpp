@@ -16,13 +16,12 @@ namespace hatch {
 namespace {
 
 void validate(const IllustrationParams& p) {
-  auto usage = [](const std::string& why) { throw Error(Error::Kind::Usage, "", why); };
   auto positive = [&](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v)) usage(std::string(name) + " must be positive");
+    if (!(v > 0.0) || !std::isfinite(v)) usageError(std::string(name) + " must be positive");
   };
-  if (!(p.theta1 > p.theta2)) usage("theta1 must be greater than theta2");
-  if (!(p.silhouetteBand >= 0.0 && p.silhouetteBand < 1.0)) usage("the silhouette band must lie in [0, 1)");
-  if (p.light && !(p.light->norm() > 0.0 && p.light->allFinite())) usage("the light direction must be non-zero");
+  if (!(p.theta1 > p.theta2)) usageError("theta1 must be greater than theta2");
+  if (!(p.silhouetteBand >= 0.0 && p.silhouetteBand < 1.0)) usageError("the silhouette band must lie in [0, 1)");
+  if (p.light && !(p.light->norm() > 0.0 && p.light->allFinite())) usageError("the light direction must be non-zero");
   positive(p.unitsPerMm, "units per mm");
   positive(p.penWidth, "the pen width");
   positive(p.silhouetteWidth, "the silhouette width");
@@ -30,11 +29,11 @@ void validate(const IllustrationParams& p) {
   positive(p.spacing, "the line spacing");
   positive(p.crossSpacing, "the cross-line spacing");
   positive(p.lineStep, "the line step");
-  if (!(p.testRatio > 0.0 && p.testRatio <= 1.0)) usage("the test ratio must lie in (0, 1]");
-  if (!(p.minLength >= 0.0)) usage("the minimum line length must be >= 0");
-  if (!(p.taperLength >= 0.0) || !(p.taperMin > 0.0 && p.taperMin <= 1.0)) usage("invalid taper");
-  if (p.silhouettePasses < 1) usage("silhouette passes must be >= 1");
-  if (p.fieldNeighbours < 1) usage("field neighbours must be >= 1");
+  if (!(p.testRatio > 0.0 && p.testRatio <= 1.0)) usageError("the test ratio must lie in (0, 1]");
+  if (!(p.minLength >= 0.0)) usageError("the minimum line length must be >= 0");
+  if (!(p.taperLength >= 0.0) || !(p.taperMin > 0.0 && p.taperMin <= 1.0)) usageError("invalid taper");
+  if (p.silhouettePasses < 1) usageError("silhouette passes must be >= 1");
+  if (p.fieldNeighbours < 1) usageError("field neighbours must be >= 1");
 }
 
 // Tone level of every particle that the view can see (the lines style's statistics).

@@ -39,17 +39,16 @@ class StageTimer {
 };
 
 void validate(const RenderParams& p) {
-  auto usage = [](const std::string& why) { throw Error(Error::Kind::Usage, "", why); };
-  if (!(p.page.width > 0 && p.page.height > 0)) usage("--size: width and height must be positive");
+  if (!(p.page.width > 0 && p.page.height > 0)) usageError("--size: width and height must be positive");
   inchesPerUnit(p.page.unit);  // throws on an unknown unit
-  if (p.threads < 0) usage("--threads must be >= 0");
-  if (p.frames < 0) usage("--frames must be >= 0");
-  if (p.seed.particles < 1) usage("--particles must be >= 1");
-  if (p.sph.steps < 0) usage("--steps must be >= 0");
-  if (!(p.illustration.theta1 > p.illustration.theta2)) usage("--theta1 must be greater than --theta2");
-  if (!(p.illustration.theta2 > 0 && p.illustration.theta1 <= 1)) usage("thresholds must lie in (0, 1]");
-  if (p.illustration.silhouettePasses < 1) usage("--silhouette-passes must be >= 1");
-  if (p.minStroke < 0) usage("--min-stroke must be >= 0");
+  if (p.threads < 0) usageError("--threads must be >= 0");
+  if (p.frames < 0) usageError("--frames must be >= 0");
+  if (p.seed.particles < 1) usageError("--particles must be >= 1");
+  if (p.sph.steps < 0) usageError("--steps must be >= 0");
+  if (!(p.illustration.theta1 > p.illustration.theta2)) usageError("--theta1 must be greater than --theta2");
+  if (!(p.illustration.theta2 > 0 && p.illustration.theta1 <= 1)) usageError("thresholds must lie in (0, 1]");
+  if (p.illustration.silhouettePasses < 1) usageError("--silhouette-passes must be >= 1");
+  if (p.minStroke < 0) usageError("--min-stroke must be >= 0");
 }
 
 // Drawing units per millimetre of paper.

@@ -32,25 +32,25 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 constexpr double kCollisionReach = 0.25;  // x h: motion allowed before a particle's triangle list is rebuilt
 constexpr double kBlockSpan = 4.0;        // x h: largest distance from a pair block's first particle
 
-[[noreturn]] void usage(const std::string& what) { throw Error(Error::Kind::Usage, "", "SPH: " + what); }
-
 void validate(const ParticleSet& p, const SphParams& params) {
   const size_t n = p.position.size();
-  if (params.steps < 0) usage("steps must be >= 0");
-  if (!(params.rho0 > 0.0)) usage("rho0 must be positive");
-  if (!(params.smoothing > 0.0)) usage("smoothing (h / spacing) must be positive");
-  if (!(params.xsph >= 0.0 && params.xsph <= 1.0)) usage("XSPH epsilon must be in [0, 1]");
-  if (!(params.gravity >= 0.0) || !std::isfinite(params.gravity)) usage("gravity must be finite and >= 0");
-  if (params.gravity > 0.0 && !(params.gravityDirection.norm() > 0.0)) usage("gravity direction is zero");
-  if (!(params.neighbourSkin >= 0.0)) usage("neighbour skin must be >= 0");
-  if (!std::isfinite(params.dt) || !std::isfinite(params.soundSpeed)) usage("dt and sound speed must be finite");
-  if (params.dt == 0.0 || params.soundSpeed == 0.0) usage("dt and sound speed must be > 0 (or < 0 for automatic)");
-  if (p.mass.size() != n) usage("particles need one mass each");
-  if (!p.velocity.empty() && p.velocity.size() != n) usage("velocity count differs from position count");
+  if (params.steps < 0) usageError("SPH: steps must be >= 0");
+  if (!(params.rho0 > 0.0)) usageError("SPH: rho0 must be positive");
+  if (!(params.smoothing > 0.0)) usageError("SPH: smoothing (h / spacing) must be positive");
+  if (!(params.xsph >= 0.0 && params.xsph <= 1.0)) usageError("SPH: XSPH epsilon must be in [0, 1]");
+  if (!(params.gravity >= 0.0) || !std::isfinite(params.gravity)) usageError("SPH: gravity must be finite and >= 0");
+  if (params.gravity > 0.0 && !(params.gravityDirection.norm() > 0.0)) usageError("SPH: gravity direction is zero");
+  if (!(params.neighbourSkin >= 0.0)) usageError("SPH: neighbour skin must be >= 0");
+  if (!std::isfinite(params.dt) || !std::isfinite(params.soundSpeed))
+    usageError("SPH: dt and sound speed must be finite");
+  if (params.dt == 0.0 || params.soundSpeed == 0.0)
+    usageError("SPH: dt and sound speed must be > 0 (or < 0 for automatic)");
+  if (p.mass.size() != n) usageError("SPH: particles need one mass each");
+  if (!p.velocity.empty() && p.velocity.size() != n) usageError("SPH: velocity count differs from position count");
   for (double m : p.mass)
-    if (!(m > 0.0) || !std::isfinite(m)) usage("particle masses must be positive and finite");
+    if (!(m > 0.0) || !std::isfinite(m)) usageError("SPH: particle masses must be positive and finite");
   for (const Vec3& x : p.position)
-    if (!x.allFinite()) usage("particle positions must be finite");
+    if (!x.allFinite()) usageError("SPH: particle positions must be finite");
 }
 
 }  // namespace

@@ -16,8 +16,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kSlack = 1.05;  // near/far bracket the bounding sphere by 5% of R
 
-[[noreturn]] void usage(const std::string& cause) { throw Error(Error::Kind::Usage, "", cause); }
-
 struct Sphere {
   Vec3 centre = Vec3::Zero();
   double radius = 1.0;
@@ -39,14 +37,14 @@ Sphere boundingSphere(const TriangleSoup& soup) {
   double r2 = 0.0;
   referenced([&](const Vec3& p) { r2 = std::max(r2, (p - s.centre).squaredNorm()); });
   s.radius = r2 > 0.0 ? std::sqrt(r2) : 1.0;
-  if (!std::isfinite(s.radius) || !s.centre.allFinite()) usage("model coordinates are not finite");
+  if (!std::isfinite(s.radius) || !s.centre.allFinite()) usageError("model coordinates are not finite");
   return s;
 }
 
 Vec3 upAxis(char up) {
   if (up == 'y' || up == 'Y') return Vec3::UnitY();
   if (up == 'z' || up == 'Z') return Vec3::UnitZ();
-  usage(std::string("up axis must be 'y' or 'z', not '") + up + "'");
+  usageError(std::string("up axis must be 'y' or 'z', not '") + up + "'");
 }
 
 // y-up frame -> the model's frame: identity for y-up, +90 degrees about X for z-up.
@@ -110,13 +108,13 @@ Vec3 explicitUp(const Vec3& forward, char up) {
 
 void validate(const CameraParams& p, double width, double height) {
   if (!(width > 0) || !(height > 0) || !std::isfinite(width) || !std::isfinite(height))
-    usage("drawing size must be positive and finite");
+    usageError("drawing size must be positive and finite");
   if (!p.orthographic && !(p.fovDeg > 0.0 && p.fovDeg < 180.0))
-    usage("field of view must lie in (0, 180) degrees");
+    usageError("field of view must lie in (0, 180) degrees");
   if (!std::isfinite(p.azimuthDeg) || !std::isfinite(p.elevationDeg) || !std::isfinite(p.margin))
-    usage("view angles and margin must be finite");
+    usageError("view angles and margin must be finite");
   if ((p.eye && !p.eye->allFinite()) || (p.target && !p.target->allFinite()))
-    usage("eye and target must be finite");
+    usageError("eye and target must be finite");
   upAxis(p.up);
 }
 
@@ -152,7 +150,7 @@ Camera makeCamera(const TriangleSoup& soup, const CameraParams& params, double w
   const double R = sphere.radius;
   const double shorter = std::min(width, height);
   const double margin = params.margin < 0 ? 0.05 * shorter : params.margin;
-  if (2.0 * margin >= shorter) usage("margin leaves no room for the drawing");
+  if (2.0 * margin >= shorter) usageError("margin leaves no room for the drawing");
   const Vec3 target = params.target.value_or(sphere.centre);
   // Frame the sphere around the target that encloses the bounding sphere.
   const double framed = R + (sphere.centre - target).norm();
@@ -160,7 +158,7 @@ Camera makeCamera(const TriangleSoup& soup, const CameraParams& params, double w
   // Eye direction and page-up vector.
   Vec3 dir, pageUp;
   if (params.eye) {
-    if ((*params.eye - target).norm() <= 1e-12 * R) usage("eye and target coincide");
+    if ((*params.eye - target).norm() <= 1e-12 * R) usageError("eye and target coincide");
     dir = (*params.eye - target).normalized();
     pageUp = explicitUp(-dir, params.up);
   } else {
@@ -186,7 +184,7 @@ Camera makeCamera(const TriangleSoup& soup, const CameraParams& params, double w
   cam.farPlane = centreDepth + kSlack * R;
   cam.nearPlane = centreDepth - kSlack * R;
   if (!params.orthographic) cam.nearPlane = std::max(cam.nearPlane, 1e-4 * R);
-  if (!(cam.farPlane > cam.nearPlane)) usage("the model lies behind the eye");
+  if (!(cam.farPlane > cam.nearPlane)) usageError("the model lies behind the eye");
 
   if (params.orthographic) {
     const double scale = (shorter - 2.0 * margin) / (2.0 * framed);  // drawing units per model unit

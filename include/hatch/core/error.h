@@ -33,6 +33,9 @@ class Error : public std::runtime_error {
   std::int64_t offset_;
 };
 
+// Throws Error(Kind::Usage) with no file: invalid parameters, for every stage and the CLI.
+[[noreturn]] void usageError(const std::string& cause);
+
 // One line: "<file>:<line>: <cause>", "<file>: byte <offset>: <cause>", "<file>: <cause>" or "<cause>".
 std::string formatMessage(const std::string& file, const std::string& cause, long line, std::int64_t offset);
 
