@@ -13,13 +13,13 @@
 #include "hatch/illustrate/tone.h"
 
 namespace hatch {
-namespace {
 
-void validate(const IllustrationParams& p) {
+void validateIllustrationParams(const IllustrationParams& p) {
   auto positive = [&](double v, const char* name) {
     if (!(v > 0.0) || !std::isfinite(v)) usageError(std::string(name) + " must be positive");
   };
   if (!(p.theta1 > p.theta2)) usageError("theta1 must be greater than theta2");
+  if (!(p.theta2 > 0 && p.theta1 <= 1)) usageError("the tone thresholds must lie in (0, 1]");
   if (!(p.silhouetteBand >= 0.0 && p.silhouetteBand < 1.0)) usageError("the silhouette band must lie in [0, 1)");
   if (p.light && !(p.light->norm() > 0.0 && p.light->allFinite())) usageError("the light direction must be non-zero");
   positive(p.unitsPerMm, "units per mm");
@@ -35,6 +35,8 @@ void validate(const IllustrationParams& p) {
   if (p.silhouettePasses < 1) usageError("silhouette passes must be >= 1");
   if (p.fieldNeighbours < 1) usageError("field neighbours must be >= 1");
 }
+
+namespace {
 
 // Tone level of every particle that the view can see (the lines style's statistics).
 Json particleLevels(const IllustrationContext& ctx) {
@@ -58,7 +60,7 @@ Json particleLevels(const IllustrationContext& ctx) {
 
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
                         const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params) {
-  validate(params);
+  validateIllustrationParams(params);
   Illustration out;
   out.hatch = makeLayer(LayerRole::Hatch, params.penWidth * params.unitsPerMm);
   out.cross = makeLayer(LayerRole::Cross, params.penWidth * params.unitsPerMm);

@@ -38,6 +38,16 @@ class StageTimer {
   Clock::time_point start_ = Clock::now();
 };
 
+// Drawing units per millimetre of paper.
+double unitsPerMm(const PageParams& page) { return 1.0 / (25.4 * inchesPerUnit(page.unit)); }
+
+// The illustration stage's parameters: the user's, on this page.
+IllustrationParams illustrationParams(const RenderParams& p) {
+  IllustrationParams ip = p.illustration;
+  ip.unitsPerMm = unitsPerMm(p.page);
+  return ip;
+}
+
 void validate(const RenderParams& p) {
   if (!(p.page.width > 0 && p.page.height > 0)) usageError("--size: width and height must be positive");
   inchesPerUnit(p.page.unit);  // throws on an unknown unit
@@ -45,14 +55,9 @@ void validate(const RenderParams& p) {
   if (p.frames < 0) usageError("--frames must be >= 0");
   if (p.seed.particles < 1) usageError("--particles must be >= 1");
   if (p.sph.steps < 0) usageError("--steps must be >= 0");
-  if (!(p.illustration.theta1 > p.illustration.theta2)) usageError("--theta1 must be greater than --theta2");
-  if (!(p.illustration.theta2 > 0 && p.illustration.theta1 <= 1)) usageError("thresholds must lie in (0, 1]");
-  if (p.illustration.silhouettePasses < 1) usageError("--silhouette-passes must be >= 1");
   if (p.minStroke < 0) usageError("--min-stroke must be >= 0");
+  validateIllustrationParams(illustrationParams(p));
 }
-
-// Drawing units per millimetre of paper.
-double unitsPerMm(const PageParams& page) { return 1.0 / (25.4 * inchesPerUnit(page.unit)); }
 
 // Depth buffer resolution: the longer page side gets at least 2048 pixels, and never
 // fewer pixels than the page has at 96 dpi.
@@ -121,9 +126,7 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
 }
 
 Illustration illustrateScene(const RenderParams& p, const Scene& scene, const ParticleSet& particles) {
-  IllustrationParams ip = p.illustration;
-  ip.unitsPerMm = unitsPerMm(p.page);
-  return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, ip);
+  return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, illustrationParams(p));
 }
 
 // The direction field: the SPH flow (paper section 3.1) or one of the baselines.

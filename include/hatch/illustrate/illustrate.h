@@ -68,14 +68,19 @@ struct Illustration {
   Json stats = Json::object();    // counts the stage wants in --stats
 };
 
+// Throws Error(Usage) unless 0 < theta2 < theta1 <= 1, 0 <= silhouetteBand < 1, the light
+// (if set) is non-zero, every length is positive (minLength, taperLength >= 0),
+// testRatio and taperMin lie in (0, 1] and the counts are >= 1. render() calls it
+// before any work, illustrate() again.
+void validateIllustrationParams(const IllustrationParams& params);
+
 // The whole stage: fields (cross_field.h), tone (tone.h), visibility (stroke_visibility.h)
 // and strokes in the chosen style (paper_strokes.h or hatch_lines.h), in drawing
 // coordinates (Camera::toDrawing x, y). Layers: hatch (pen 2, direction field),
 // cross (pen 3, cross field), silhouette (pen 4, thick strokes: both fields in the
 // paper style, lines along the contour in the lines style).
 // Empty particle sets or soups give empty layers. Throws Error(Usage) on invalid
-// params (theta1 <= theta2, non-positive lengths, passes < 1).
-// Bit-identical output for any OpenMP thread count.
+// params (validateIllustrationParams). Bit-identical output for any OpenMP thread count.
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
                         const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params);
 
