@@ -16,6 +16,12 @@ Layer makeLayer(LayerRole role, double width) {
   return layer;
 }
 
+double polylineLength(const std::vector<Vec2>& points) {
+  double length = 0.0;
+  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
 double inchesPerUnit(const std::string& unit) {
   if (unit == "px") return 1.0 / 96.0;
   if (unit == "mm") return 1.0 / 25.4;

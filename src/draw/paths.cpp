@@ -15,12 +15,6 @@ namespace {
 
 using detail::PointIndex;
 
-double polylineLength(const std::vector<Vec2>& points) {
-  double length = 0;
-  for (size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
-}
-
 std::vector<Vec2> endpointsOf(const std::vector<Stroke>& strokes) {
   std::vector<Vec2> ends;
   ends.reserve(2 * strokes.size());

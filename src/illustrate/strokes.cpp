@@ -6,12 +6,6 @@
 
 namespace hatch {
 
-double polylineLength(const std::vector<Vec2>& points) {
-  double len = 0.0;
-  for (size_t i = 1; i < points.size(); ++i) len += (points[i] - points[i - 1]).norm();
-  return len;
-}
-
 std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset) {
   const size_t n = points.size();
   std::vector<Vec2> out(points);

@@ -42,6 +42,10 @@ std::string layerLabel(const Layer& layer);
 // A layer with the conventional pen number and name for `role`.
 Layer makeLayer(LayerRole role, double width);
 
+// Arc length of a polyline (the sum of its segment lengths, in order); 0 for fewer
+// than two points.
+double polylineLength(const std::vector<Vec2>& points);
+
 // Physical size of one drawing unit in inches (px: 1/96, mm: 1/25.4, in: 1).
 double inchesPerUnit(const std::string& unit);
 

@@ -25,8 +25,6 @@ struct IllustrationContext {
   double mm(double lengthMm) const { return lengthMm * params.unitsPerMm; }  // paper mm -> drawing units
 };
 
-double polylineLength(const std::vector<Vec2>& points);
-
 // The polyline moved sideways by `offset` drawing units (left of the direction of
 // travel is positive), each vertex along the mean normal of its two segments.
 std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset);
