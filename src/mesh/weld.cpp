@@ -104,4 +104,8 @@ WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance) {
   return out;
 }
 
+WeldedMesh weldForTopology(const TriangleSoup& soup) {
+  return weldVertices(soup, kTopologyWeld * computeBounds(soup).diagonal());
+}
+
 }  // namespace hatch

@@ -54,9 +54,8 @@ long countEdges(const RefinedMesh& m) {
 
 }  // namespace
 
-RefinedMesh loopControlMesh(const TriangleSoup& soup, double weldTolerance) {
-  const Bounds bounds = computeBounds(soup);
-  const WeldedMesh welded = weldVertices(soup, weldTolerance * bounds.diagonal());
+RefinedMesh loopControlMesh(const TriangleSoup& soup) {
+  const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& w = welded.mesh;
   // Keep triangles with three distinct corners and non-zero area.
   std::vector<int> remap(w.positions.size(), -1);
@@ -244,9 +243,9 @@ RefinedMesh refineControl(const RefinedMesh& control, int levels, bool openSubdi
 
 }  // namespace
 
-RefinedMesh loopRefine(const TriangleSoup& soup, int levels, double weldTolerance) {
+RefinedMesh loopRefine(const TriangleSoup& soup, int levels) {
   if (levels < 0) throw Error(Error::Kind::Usage, "", "Loop subdivision levels must be >= 0");
-  return refineControl(loopControlMesh(soup, weldTolerance), levels, false);
+  return refineControl(loopControlMesh(soup), levels, false);
 }
 
 RefinedMesh detail::loopRefineControl(const RefinedMesh& control, int levels, bool openSubdivOnly) {

@@ -137,7 +137,7 @@ namespace {
 // SeedingMode::Loop, the paper: every Loop-refined vertex, projected onto the input.
 ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
                      double totalArea) {
-  const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
+  const RefinedMesh control = loopControlMesh(soup);
   if (control.triangles.empty())
     throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   const RefinedMesh refined = detail::loopRefineControl(control, chooseLoopLevel(control, params));
@@ -157,7 +157,7 @@ ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, 
     throw Error(Error::Kind::Usage, "",
                 "seeding: at most " + std::to_string(kMaxUniformParticles) + " particles in uniform mode (asked for " +
                     std::to_string(params.particles) + ")");
-  const RefinedMesh control = loopControlMesh(soup, params.weldTolerance);
+  const RefinedMesh control = loopControlMesh(soup);
   if (control.triangles.empty())
     throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   RefinedMesh refined = detail::loopRefineControl(control, uniformLoopLevel(control, params.particles, totalArea));

@@ -115,7 +115,7 @@ void curvatureField(ParticleSet& particles, const TriangleSoup& soup) {
   const long n = static_cast<long>(particles.size());
   if (particles.triangle.size() != particles.position.size() || particles.normal.size() != particles.position.size())
     throw Error(Error::Kind::Usage, "", "curvatureField: particles need a triangle and a normal each");
-  const WeldedMesh welded = weldVertices(soup, 1e-6 * computeBounds(soup).diagonal());
+  const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& mesh = welded.mesh;
   const std::vector<Vec3> dir = maxCurvatureDirections(mesh);
   particles.velocity.assign(n, Vec3::Zero());

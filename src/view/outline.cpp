@@ -245,7 +245,7 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
 
   // Weld, map edges, pick contour / boundary / non-manifold / crease edges
   const double diag = computeBounds(soup).diagonal();
-  const WeldedMesh welded = weldVertices(soup, 1e-6 * diag);
+  const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& m = welded.mesh;
   const EdgeMap map = view_detail::buildEdgeMap(m, view_detail::usableTriangles(m));
   const std::vector<char> pick = pickEdges(m, map, camera, params);

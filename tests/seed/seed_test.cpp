@@ -71,13 +71,13 @@ TEST(LoopRefine, OneLevelGivesFourFacesAndVPlusEVertices) {
                                     {"non_manifold", test::nonManifold()},
                                     {"flat_patch", test::flatPatch(6)}};
   for (const auto& c : cases) {
-    const RefinedMesh control = loopControlMesh(c.soup, 1e-6);
-    const RefinedMesh one = loopRefine(c.soup, 1, 1e-6);
+    const RefinedMesh control = loopControlMesh(c.soup);
+    const RefinedMesh one = loopRefine(c.soup, 1);
     const long v = static_cast<long>(control.positions.size()), e = edgeCount(control);
     EXPECT_EQ(one.triangles.size(), 4 * control.triangles.size()) << c.name;
     EXPECT_EQ(static_cast<long>(one.positions.size()), v + e) << c.name;
     EXPECT_EQ(loopVertexCount(control, 1), v + e) << c.name;
-    const RefinedMesh two = loopRefine(c.soup, 2, 1e-6);
+    const RefinedMesh two = loopRefine(c.soup, 2);
     EXPECT_EQ(static_cast<long>(two.positions.size()), loopVertexCount(control, 2)) << c.name;
     EXPECT_EQ(two.triangles.size(), 16 * control.triangles.size()) << c.name;
     for (const Tri& f : two.triangles)
@@ -87,21 +87,21 @@ TEST(LoopRefine, OneLevelGivesFourFacesAndVPlusEVertices) {
 
 TEST(LoopRefine, WeldsSoupsForTopologyAndDropsDegenerateFaces) {
   const TriangleSoup ico = test::icosphere(1);
-  const RefinedMesh welded = loopControlMesh(test::toSoup(ico), 1e-6);
+  const RefinedMesh welded = loopControlMesh(test::toSoup(ico));
   EXPECT_EQ(welded.positions.size(), ico.positions.size());
   EXPECT_EQ(welded.triangles.size(), ico.triangles.size());
   TriangleSoup withDegenerate = ico;
   withDegenerate.triangles.push_back({0, 0, 1});
   withDegenerate.positions.push_back(ico.positions[0] + Vec3(1e-12, 0, 0));  // welds onto vertex 0
   withDegenerate.triangles.push_back({0, static_cast<int>(ico.positions.size()), 2});
-  EXPECT_EQ(loopControlMesh(withDegenerate, 1e-6).triangles.size(), ico.triangles.size());
-  EXPECT_THROW(loopRefine(ico, -1, 1e-6), Error);
-  EXPECT_THROW(loopRefine(ico, 12, 1e-6), Error);  // beyond kMaxRefinedVertices
+  EXPECT_EQ(loopControlMesh(withDegenerate).triangles.size(), ico.triangles.size());
+  EXPECT_THROW(loopRefine(ico, -1), Error);
+  EXPECT_THROW(loopRefine(ico, 12), Error);  // beyond kMaxRefinedVertices
 }
 
 // Loop smoothing pulls a convex polyhedron's vertices inwards, staying close to it.
 TEST(LoopRefine, StaysNearTheSphere) {
-  const RefinedMesh r = loopRefine(test::icosphere(2), 2, 1e-6);
+  const RefinedMesh r = loopRefine(test::icosphere(2), 2);
   double lo = 2, hi = 0;
   for (const Vec3& p : r.positions) lo = std::min(lo, p.norm()), hi = std::max(hi, p.norm());
   EXPECT_LE(hi, 1.0 + 1e-12);
@@ -289,7 +289,7 @@ TEST(SeedParticles, ForcedLevelAndErrors) {
   SeedParams p;
   p.mode = SeedingMode::Loop;
   p.levels = 2;
-  EXPECT_EQ(static_cast<long>(seedParticles(s, index, p).size()), loopVertexCount(loopControlMesh(s, 1e-6), 2));
+  EXPECT_EQ(static_cast<long>(seedParticles(s, index, p).size()), loopVertexCount(loopControlMesh(s), 2));
   p.levels = -1;
   p.particles = 0;
   EXPECT_THROW(seedParticles(s, index, p), Error);
@@ -319,7 +319,7 @@ TEST(SeedParticles, TinyCounts) {
 }
 
 TEST(SeedParticles, LevelChoice) {
-  const RefinedMesh control = loopControlMesh(test::icosphere(1), 1e-6);
+  const RefinedMesh control = loopControlMesh(test::icosphere(1));
   SeedParams p;
   p.mode = SeedingMode::Loop;
   for (int n : {1, 42, 1000, 100000}) {
@@ -345,10 +345,10 @@ TEST(SeedParticles, LevelChoice) {
 TEST(SeedParticles, UniformRefinesCoarseInputAndProjectsBack) {
   const TriangleSoup s = test::icosphere(1);
   const TriangleIndex index(s);
-  const RefinedMesh control = loopControlMesh(s, 1e-6);
+  const RefinedMesh control = loopControlMesh(s);
   const double a = area(s), d = poissonSpacing(a, 15000);
   const int level = uniformLoopLevel(control, 15000, a);
-  const RefinedMesh refined = loopRefine(s, level, 1e-6);
+  const RefinedMesh refined = loopRefine(s, level);
   std::printf("[ seed ] icosphere(1), 15000 particles: Loop level %d, longest edge %.4f -> %.4f, spacing %.4f, "
               "%zu refined faces\n", level, longestEdge(control), longestEdge(refined), d, refined.triangles.size());
   EXPECT_GE(level, 1);
@@ -415,7 +415,7 @@ namespace {
 TEST(LoopRefine, HandBuiltLastLevelEqualsOpenSubdiv) {
   int compared = 0;
   for (const auto& m : test::meshSuite()) {
-    const RefinedMesh control = loopControlMesh(m.soup, 1e-6);
+    const RefinedMesh control = loopControlMesh(m.soup);
     for (int levels = 1; levels <= 2; ++levels) {
       if (loopVertexCount(control, levels) > 400000) continue;
       const RefinedMesh fast = detail::loopRefineControl(control, levels);

@@ -27,4 +27,12 @@ struct WeldedMesh {
 // Triangles keep their order and winding; triangles that collapse keep their slot.
 WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance);
 
+// Vertices closer than this fraction of the bounding-box diagonal are one vertex for
+// the stages that need connectivity (Loop control mesh, outline edges, curvature):
+// far below any feature a drawing shows, far above the rounding of coordinates written
+// with 6 or more significant digits.
+inline constexpr double kTopologyWeld = 1e-6;
+// weldVertices(soup, kTopologyWeld x computeBounds(soup).diagonal()).
+WeldedMesh weldForTopology(const TriangleSoup& soup);
+
 }  // namespace hatch

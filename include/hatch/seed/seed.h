@@ -35,7 +35,6 @@ struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
   int particles = 15000;  // target particle count (the paper's typical count)
   int levels = -1;        // Loop mode: >= 0 forces this Loop level; < 0 picks it from `particles`
-  double weldTolerance = 1e-6;  // both modes: relative to the bounding-box diagonal, for Loop topology only
   unsigned seed = 1;      // for any randomised step; output is a pure function of it
 };
 
@@ -46,18 +45,18 @@ struct RefinedMesh {
   std::vector<Tri> triangles;
 };
 
-// The coarse topology fed to OpenSubdiv: the soup welded with weldVertices at
-// weldTolerance x bounding-box diagonal, triangles with a repeated (welded) corner or
-// zero area removed, unreferenced vertices dropped. Empty if no face survives.
-RefinedMesh loopControlMesh(const TriangleSoup& soup, double weldTolerance);
+// The coarse topology fed to OpenSubdiv: the soup welded with weldForTopology (mesh/weld.h),
+// triangles with a repeated (welded) corner or zero area removed, unreferenced vertices
+// dropped. Empty if no face survives.
+RefinedMesh loopControlMesh(const TriangleSoup& soup);
 
 // `levels` uniform Loop subdivision steps (OpenSubdiv Far, SCHEME_LOOP, boundary
 // VTX_BOUNDARY_EDGE_AND_CORNER, non-manifold edges kept sharp) of
-// loopControlMesh(soup, weldTolerance). Level 0 returns the control mesh. Each level
+// loopControlMesh(soup). Level 0 returns the control mesh. Each level
 // gives V' = V + E and F' = 4F. Throws Error(Usage) if levels < 0 or the refined
 // vertex count would exceed kMaxRefinedVertices, Error(Runtime) if no face survives or
 // OpenSubdiv rejects the topology.
-RefinedMesh loopRefine(const TriangleSoup& soup, int levels, double weldTolerance);
+RefinedMesh loopRefine(const TriangleSoup& soup, int levels);
 
 // Vertex count after `levels` Loop steps of a control mesh (exact: V, E, F recurrence).
 long loopVertexCount(const RefinedMesh& control, int levels);
