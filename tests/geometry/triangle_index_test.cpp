@@ -15,6 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "hatch/core/error.h"
+#include "hatch/geometry/morton.h"
 #include "brute_force.h"
 #include "support/mesh_suite.h"
 
@@ -281,14 +282,9 @@ TEST(TriangleIndex, ThroughputOn300kTriangles) {
   };
   const double nearRate = rate(near), boxRate = rate(box);
   // The solver's pattern: particles in a space-filling-curve order (seed's output order).
-  auto spread = [](std::uint64_t x) {
-    std::uint64_t r = 0;
-    for (int b = 0; b < 21; ++b) r |= ((x >> b) & 1ULL) << (3 * b);
-    return r;
-  };
   auto key = [&](const Vec3& p) {
     const Vec3 q = (p + Vec3::Constant(1.01)) * (2097151.0 / 2.02);
-    return spread(std::uint64_t(q.x())) | spread(std::uint64_t(q.y())) << 1 | spread(std::uint64_t(q.z())) << 2;
+    return mortonKey(std::uint64_t(q.x()), std::uint64_t(q.y()), std::uint64_t(q.z()));
   };
   std::vector<Vec3> ordered = near;
   std::sort(ordered.begin(), ordered.end(), [&](const Vec3& a, const Vec3& b) { return key(a) < key(b); });
