@@ -11,6 +11,7 @@
 #include "drawing_grid.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/tone.h"
+#include "hatch/mesh/weld.h"
 
 namespace hatch {
 namespace {
@@ -93,7 +94,7 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ct
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
   for (int g = 0; g < 3; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
   step_ = std::max(1e-6, std::min(ctx.mm(p.lineStep), 0.5 * finest));
-  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * boundsDiagonal(ctx.soup);
+  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
   maxModelStep_ = 0.5 * spacing;
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
   minGap_ = 1.5 * ctx.mm(p.penWidth);

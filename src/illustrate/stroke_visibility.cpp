@@ -4,30 +4,19 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <Eigen/LU>
 
-namespace hatch {
+#include "hatch/mesh/weld.h"
 
-double boundsDiagonal(const TriangleSoup& soup) {
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  const int n = static_cast<int>(soup.positions.size());
-  for (const Tri& t : soup.triangles)
-    for (int k : t)
-      if (k >= 0 && k < n) {
-        lo = lo.cwiseMin(soup.positions[k]);
-        hi = hi.cwiseMax(soup.positions[k]);
-      }
-  return (lo.array() <= hi.array()).all() ? (hi - lo).norm() : 0.0;
-}
+namespace hatch {
 
 StrokeVisibility::StrokeVisibility(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
                                    double tolerance)
     : soup_(soup), camera_(camera), depth_(depth) {
   inverseViewProjection_ = (camera.projection * camera.view).inverse();
   right_ = camera.view.block<1, 3>(0, 0).transpose().normalized();
-  base_ = tolerance >= 0.0 ? tolerance : 2e-3 * boundsDiagonal(soup);
+  base_ = tolerance >= 0.0 ? tolerance : 2e-3 * referencedBounds(soup).value_or(Bounds{}).diagonal();
 }
 
 double StrokeVisibility::modelPerDrawingUnit(const Vec3& p) const {

@@ -3,23 +3,32 @@
 #include "hatch/mesh/weld.h"
 
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 namespace hatch {
 
+std::optional<Bounds> referencedBounds(const TriangleSoup& soup) {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  const int n = static_cast<int>(soup.positions.size());
+  for (const Tri& t : soup.triangles)
+    for (int k : t)
+      if (k >= 0 && k < n) {
+        lo = lo.cwiseMin(soup.positions[k]);
+        hi = hi.cwiseMax(soup.positions[k]);
+      }
+  if (!(lo.array() <= hi.array()).all()) return std::nullopt;
+  return Bounds{lo, hi};
+}
+
 Bounds computeBounds(const TriangleSoup& soup) {
+  if (!soup.triangles.empty()) return referencedBounds(soup).value_or(Bounds{});
   Bounds b;
-  bool any = false;
-  auto add = [&](const Vec3& p) {
-    if (!any) { b.lo = b.hi = p; any = true; }
+  if (soup.positions.empty()) return b;
+  b.lo = b.hi = soup.positions.front();
+  for (const Vec3& p : soup.positions) {
     b.lo = b.lo.cwiseMin(p);
     b.hi = b.hi.cwiseMax(p);
-  };
-  if (soup.triangles.empty()) {
-    for (const Vec3& p : soup.positions) add(p);
-  } else {
-    for (const Tri& t : soup.triangles)
-      for (int v : t) add(soup.positions[v]);
   }
   return b;
 }

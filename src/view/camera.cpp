@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "hatch/core/error.h"
+#include "hatch/mesh/weld.h"
 
 namespace hatch {
 namespace {
@@ -23,19 +24,15 @@ struct Sphere {
 
 // Bounding sphere of the referenced vertices (centre = bounding-box centre).
 Sphere boundingSphere(const TriangleSoup& soup) {
-  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
-  const int n = static_cast<int>(soup.positions.size());
-  auto referenced = [&](auto&& f) {
-    for (const Tri& t : soup.triangles)
-      for (int k : t)
-        if (k >= 0 && k < n) f(soup.positions[k]);
-  };
-  referenced([&](const Vec3& p) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); });
   Sphere s;
-  if (!(lo.array() <= hi.array()).all()) return s;  // nothing referenced: unit sphere
-  s.centre = 0.5 * (lo + hi);
+  const std::optional<Bounds> box = referencedBounds(soup);
+  if (!box) return s;  // nothing referenced: unit sphere
+  s.centre = 0.5 * (box->lo + box->hi);
   double r2 = 0.0;
-  referenced([&](const Vec3& p) { r2 = std::max(r2, (p - s.centre).squaredNorm()); });
+  const int n = static_cast<int>(soup.positions.size());
+  for (const Tri& t : soup.triangles)
+    for (int k : t)
+      if (k >= 0 && k < n) r2 = std::max(r2, (soup.positions[k] - s.centre).squaredNorm());
   s.radius = r2 > 0.0 ? std::sqrt(r2) : 1.0;
   if (!std::isfinite(s.radius) || !s.centre.allFinite()) usageError("model coordinates are not finite");
   return s;

@@ -51,7 +51,4 @@ class StrokeVisibility {
 // entries (a polyline cut where its samples are not kept). Empty input: no runs.
 std::vector<std::pair<size_t, size_t>> keptRuns(const std::vector<bool>& keep);
 
-// Bounding-box diagonal of the referenced vertices (0 for an empty soup).
-double boundsDiagonal(const TriangleSoup& soup);
-
 }  // namespace hatch

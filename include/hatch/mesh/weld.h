@@ -1,14 +1,19 @@
 #pragma once
 // Connectivity, built only where a stage needs it.
 
+#include <optional>
 #include <vector>
 
 #include "hatch/core/types.h"
 
 namespace hatch {
 
-// Bounding box of the vertices referenced by triangles (all vertices if none;
-// an empty soup gives the zero box at the origin). Model units.
+// Bounding box of the vertices referenced by triangles (indices out of range are
+// skipped); nullopt when no triangle references a vertex. Model units.
+std::optional<Bounds> referencedBounds(const TriangleSoup& soup);
+
+// referencedBounds, but all vertices if the soup has no triangles, and the zero box
+// at the origin if it has no vertices either. Model units.
 Bounds computeBounds(const TriangleSoup& soup);
 
 struct WeldedMesh {
