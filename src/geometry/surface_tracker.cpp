@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <vector>
 
+#include "hatch/core/big_buffer.h"
 #include "hatch/core/error.h"
 
 namespace hatch {
@@ -26,7 +28,35 @@ constexpr std::uint8_t kBackoff = 8;  // BVH queries before a point with no usef
 
 }  // namespace
 
+// The per-slot lists, in huge-page arrays (big_buffer.h).
+struct SurfaceTracker::Impl {
+  Impl(const TriangleIndex& surface, double reach, size_t points);
+  SurfacePoint closest(size_t i, const Vec3& p, int hint);
+  SurfacePoint rebuild(size_t i, const Vec3& p, int hint);
+
+  const TriangleIndex& surface_;
+  double reach_;
+  detail::BigVector<Vec3> anchor_;      // where slot i's list was built
+  detail::BigVector<double> valid2_;    // squared distance from anchor within which the list is exact
+  detail::BigVector<int> triangles_;    // kCapacity per slot, nearest first
+  detail::BigVector<double> distance_;  // their distances from the anchor
+  std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
+  std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
+  std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()
+  std::vector<std::int32_t> answers_; // per slot, summed by listAnswers()
+};
+
 SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_t points)
+    : impl_(std::make_unique<Impl>(surface, reach, points)) {}
+SurfaceTracker::~SurfaceTracker() = default;
+SurfaceTracker::SurfaceTracker(SurfaceTracker&&) noexcept = default;
+SurfaceTracker& SurfaceTracker::operator=(SurfaceTracker&&) noexcept = default;
+
+SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) { return impl_->closest(i, p, hint); }
+size_t SurfaceTracker::size() const { return impl_->count_.size(); }
+const TriangleIndex& SurfaceTracker::index() const { return impl_->surface_; }
+
+SurfaceTracker::Impl::Impl(const TriangleIndex& surface, double reach, size_t points)
     : surface_(surface),
       reach_(reach),
       anchor_(points, Vec3::Zero()),
@@ -41,7 +71,7 @@ SurfaceTracker::SurfaceTracker(const TriangleIndex& surface, double reach, size_
     throw Error(Error::Kind::Usage, "", "SurfaceTracker: reach must be positive");
 }
 
-SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
+SurfacePoint SurfaceTracker::Impl::closest(size_t i, const Vec3& p, int hint) {
   const int* list = triangles_.data() + i * kCapacity;
   if (count_[i] > 0) {
     const double moved2 = (p - anchor_[i]).squaredNorm();
@@ -65,7 +95,7 @@ SurfacePoint SurfaceTracker::closest(size_t i, const Vec3& p, int hint) {
 // A new list at p: the triangles within d_hint + 2 reach, where d_hint (the hint
 // triangle's distance) bounds the surface's distance d0 from above, so the list holds
 // every triangle within d0 + 2 reach, the closest one first.
-SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
+SurfacePoint SurfaceTracker::Impl::rebuild(size_t i, const Vec3& p, int hint) {
   thread_local std::vector<std::pair<double, int>> found;
   double bound = surface_.closestAmong(p, &hint, 1).distance;  // >= the surface's distance d0
   if (bound > 2.0 * reach_) bound = surface_.closest(p, hint).distance;  // a far hint: ask the BVH for d0
@@ -106,7 +136,9 @@ SurfacePoint SurfaceTracker::rebuild(size_t i, const Vec3& p, int hint) {
   return surface_.closestAmong(p, list, ties);
 }
 
-long SurfaceTracker::rebuilds() const { return std::accumulate(builds_.begin(), builds_.end(), 0L); }
-long SurfaceTracker::listAnswers() const { return std::accumulate(answers_.begin(), answers_.end(), 0L); }
+long SurfaceTracker::rebuilds() const { return std::accumulate(impl_->builds_.begin(), impl_->builds_.end(), 0L); }
+long SurfaceTracker::listAnswers() const {
+  return std::accumulate(impl_->answers_.begin(), impl_->answers_.end(), 0L);
+}
 
 }  // namespace hatch

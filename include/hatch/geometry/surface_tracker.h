@@ -6,10 +6,9 @@
 // of TriangleIndex::closest() (same arithmetic, same tie rule). Farther queries
 // rebuild the point's list. Distances in model units.
 
-#include <cstdint>
-#include <vector>
+#include <cstddef>
+#include <memory>
 
-#include "hatch/core/big_buffer.h"
 #include "hatch/geometry/triangle_index.h"
 
 namespace hatch {
@@ -25,8 +24,12 @@ class SurfaceTracker {
   // Safe to call concurrently for distinct slots.
   SurfacePoint closest(size_t i, const Vec3& p, int hint = -1);
 
-  size_t size() const { return count_.size(); }
-  const TriangleIndex& index() const { return surface_; }
+  ~SurfaceTracker();
+  SurfaceTracker(SurfaceTracker&&) noexcept;
+  SurfaceTracker& operator=(SurfaceTracker&&) noexcept;
+
+  size_t size() const;        // point slots
+  const TriangleIndex& index() const;
   long rebuilds() const;      // list builds over all slots so far
   long listAnswers() const;   // queries answered from a list (the rest went to the BVH)
 
@@ -34,19 +37,8 @@ class SurfaceTracker {
   static_assert(kCapacity <= 255, "list lengths are kept in a byte");
 
  private:
-  SurfacePoint rebuild(size_t i, const Vec3& p, int hint);
-
-  const TriangleIndex& surface_;
-  double reach_;
-  // (huge-page arrays: big_buffer.h)
-  detail::BigVector<Vec3> anchor_;      // where slot i's list was built
-  detail::BigVector<double> valid2_;    // squared distance from anchor within which the list is exact
-  detail::BigVector<int> triangles_;    // kCapacity per slot, nearest first
-  detail::BigVector<double> distance_;  // their distances from the anchor
-  std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
-  std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
-  std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()
-  std::vector<std::int32_t> answers_; // per slot, summed by listAnswers()
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace hatch
