@@ -26,10 +26,12 @@ add_library(hatch_warnings INTERFACE)
 target_compile_options(hatch_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 # hatch_module(<name> SOURCES ... DEPS ...): one static library per pipeline stage.
+# include/hatch holds each stage's contract; headers under src/ are the library's own
+# (included as "<stage>/<file>.h").
 function(hatch_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(hatch_${name} STATIC ${M_SOURCES})
-  target_include_directories(hatch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(hatch_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(hatch_${name} PUBLIC Eigen3::Eigen ${M_DEPS} PRIVATE hatch_warnings)
   set_target_properties(hatch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
@@ -57,4 +59,5 @@ endif()
 
 # Measurement tools (not installed): the field comparison of docs/method.md.
 add_executable(compare_fields tools/compare_fields.cpp)
+target_include_directories(compare_fields PRIVATE ${PROJECT_SOURCE_DIR}/src)  # geometry/point_cloud.h
 target_link_libraries(compare_fields PRIVATE hatch::core nanoflann::nanoflann)

@@ -12,7 +12,7 @@
 #include "bench_fixtures.h"
 #include "hatch/geometry/surface_tracker.h"
 #include "hatch/sph/solver.h"
-#include "sph_internal.h"
+#include "sph/sph_internal.h"
 #ifdef HATCH_BENCH_HAVE_SEED
 #include "hatch/seed/seed.h"
 #endif

@@ -10,11 +10,15 @@ target_compile_definitions(hatch_test_support PUBLIC
   HATCH_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   HATCH_BINARY="$<TARGET_FILE:hatch>")
 
-# hatch_test(<name> SOURCES <files...> LIBS <targets...>): one GoogleTest executable,
-# registered with ctest, linked to the stage libraries it tests.
+# hatch_test(<name> [INTERNALS] SOURCES <files...> LIBS <targets...>): one GoogleTest
+# executable, registered with ctest, linked to the stage libraries it tests. INTERNALS:
+# the test also reaches the library's own headers ("sph/sph_internal.h", from src/).
 function(hatch_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "INTERNALS" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
+  if(T_INTERNALS)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} hatch_test_support GTest::gtest_main hatch_warnings)
   # Passive OpenMP waits: spinning idle threads slow a loaded machine badly (8x measured).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -1,1 +1,1 @@
-hatch_test(seed_test SOURCES seed_test.cpp LIBS hatch_seed OpenMP::OpenMP_CXX)
+hatch_test(seed_test INTERNALS SOURCES seed_test.cpp LIBS hatch_seed OpenMP::OpenMP_CXX)

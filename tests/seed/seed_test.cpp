@@ -13,7 +13,7 @@
 
 #include <Eigen/Geometry>
 
-#include "../../src/seed/seed_internal.h"  // module internals: loopRefineControl
+#include "seed/seed_internal.h"  // module internals: loopRefineControl
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"

@@ -1,4 +1,4 @@
-hatch_test(sph_test
+hatch_test(sph_test INTERNALS
   SOURCES kernel_test.cpp interpolation_test.cpp solver_test.cpp baseline_test.cpp seeded_test.cpp neighbours_test.cpp
   LIBS hatch_sph hatch_seed OpenMP::OpenMP_CXX)
 

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <random>
 
-#include "../../src/sph/pair_terms_api.h"  // module internals: the pair loops
-#include "../../src/sph/sph_internal.h"
+#include "sph/pair_terms_api.h"  // module internals: the pair loops
+#include "sph/sph_internal.h"
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/sph/kernel.h"

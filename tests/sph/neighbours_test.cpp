@@ -12,7 +12,7 @@
 #include <random>
 #include <string>
 
-#include "../../src/sph/sph_internal.h"  // findNeighbours, hilbertOrder (module internals)
+#include "sph/sph_internal.h"  // findNeighbours, hilbertOrder (module internals)
 #include "support/mesh_suite.h"
 
 using namespace hatch;
