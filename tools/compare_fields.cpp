@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "hatch/geometry/point_cloud.h"
+#include "geometry/point_cloud.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"
 #include "hatch/seed/seed.h"

@@ -15,7 +15,7 @@
 #include <numeric>
 #include <vector>
 
-#include "hatch/core/big_buffer.h"
+#include "core/big_buffer.h"
 #include "hatch/core/error.h"
 
 namespace hatch {

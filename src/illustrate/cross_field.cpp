@@ -10,7 +10,7 @@
 
 #include <nanoflann.hpp>
 
-#include "hatch/geometry/point_cloud.h"
+#include "geometry/point_cloud.h"
 #include "hatch/geometry/triangle_index.h"
 
 namespace hatch {

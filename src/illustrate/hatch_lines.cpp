@@ -1,7 +1,7 @@
 // Style `lines`: evenly spaced hatching curves on the surface, Jobard & Lefer 1997
 // ("Creating evenly-spaced streamlines of arbitrary density"), traced through the
 // paper's direction and cross fields (section 4) and cut by its tone levels.
-#include "hatch/illustrate/hatch_lines.h"
+#include "hatch_lines.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -6,10 +6,10 @@
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/cross_field.h"
-#include "hatch/illustrate/hatch_lines.h"
-#include "hatch/illustrate/paper_strokes.h"
+#include "hatch_lines.h"
+#include "paper_strokes.h"
 #include "hatch/illustrate/stroke_visibility.h"
-#include "hatch/illustrate/strokes.h"
+#include "strokes.h"
 #include "hatch/illustrate/tone.h"
 
 namespace hatch {

@@ -1,6 +1,6 @@
 // Style `paper`: the paper's Figure 6 rules, one short segment per visible particle
 // and qualifying field (section 4, "Surface art style rules").
-#include "hatch/illustrate/paper_strokes.h"
+#include "paper_strokes.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

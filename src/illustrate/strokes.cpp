@@ -1,5 +1,5 @@
 // Stroke emission shared by the paper and lines styles: tapering and thick passes.
-#include "hatch/illustrate/strokes.h"
+#include "strokes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "hatch/core/types.h"
-#include "hatch/core/big_buffer.h"
-#include "hatch/geometry/morton.h"
+#include "core/big_buffer.h"
+#include "geometry/morton.h"
 #include "seed_internal.h"  // kMinParallel
 
 namespace hatch::detail {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "hatch/core/big_buffer.h"
+#include "core/big_buffer.h"
 #include "hatch/core/types.h"
 #include "hatch/seed/seed.h"
 

@@ -17,8 +17,8 @@
 #include <nanoflann.hpp>
 #include <omp.h>
 
-#include "hatch/geometry/morton.h"
-#include "hatch/geometry/point_cloud.h"
+#include "geometry/morton.h"
+#include "geometry/point_cloud.h"
 #include "sph_internal.h"
 
 namespace hatch {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "hatch/core/big_buffer.h"
+#include "core/big_buffer.h"
 #include "hatch/core/types.h"
 #include "hatch/sph/kernel.h"
 

@@ -15,7 +15,7 @@
 #include <random>
 
 #include "hatch/core/error.h"
-#include "hatch/geometry/morton.h"
+#include "geometry/morton.h"
 #include "support/mesh_suite.h"
 
 namespace hatch {

@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "hatch/core/error.h"
-#include "hatch/geometry/morton.h"
+#include "geometry/morton.h"
 #include "brute_force.h"
 #include "support/mesh_suite.h"
 

@@ -10,7 +10,7 @@
 #include <fstream>
 
 #include "hatch/core/error.h"
-#include "hatch/illustrate/strokes.h"
+#include "illustrate/strokes.h"
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/load.h"
 #include "hatch/seed/seed.h"

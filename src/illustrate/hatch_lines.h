@@ -37,7 +37,7 @@
 //   sequential and deterministic.
 
 #include "hatch/illustrate/illustrate.h"
-#include "hatch/illustrate/strokes.h"
+#include "strokes.h"
 
 namespace hatch {
 

@@ -11,7 +11,7 @@
 // not hidden), so segments stop at occlusions and at the silhouette.
 
 #include "hatch/illustrate/illustrate.h"
-#include "hatch/illustrate/strokes.h"
+#include "strokes.h"
 
 namespace hatch {
 
