@@ -11,7 +11,7 @@
 
 #include "hatch/core/types.h"
 #include "hatch/geometry/triangle_index.h"
-#include "hatch/sph/particles.h"
+#include "hatch/core/particles.h"
 
 namespace hatch::test {
 

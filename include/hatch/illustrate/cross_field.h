@@ -23,7 +23,7 @@
 
 #include "hatch/core/types.h"
 #include "hatch/illustrate/illustrate.h"
-#include "hatch/sph/particles.h"
+#include "hatch/core/particles.h"
 
 namespace hatch {
 

@@ -8,7 +8,7 @@
 #include "hatch/core/json.h"
 #include "hatch/core/types.h"
 #include "hatch/draw/drawing.h"
-#include "hatch/sph/particles.h"
+#include "hatch/core/particles.h"
 #include "hatch/view/camera.h"
 #include "hatch/view/depth_buffer.h"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "hatch/core/types.h"
-#include "hatch/sph/particles.h"
+#include "hatch/core/particles.h"
 
 namespace hatch {
 

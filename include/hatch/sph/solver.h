@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "hatch/core/types.h"
-#include "hatch/sph/particles.h"
+#include "hatch/core/particles.h"
 
 namespace hatch {
 
