@@ -17,6 +17,7 @@
 
 #include "core/big_buffer.h"
 #include "hatch/core/error.h"
+#include "triangle_index_access.h"
 
 namespace hatch {
 
@@ -80,7 +81,7 @@ SurfacePoint SurfaceTracker::Impl::closest(size_t i, const Vec3& p, int hint) {
       const double moved = std::sqrt(moved2) + kSlackRel * (p.cwiseAbs().maxCoeff() + reach_);
       answers_[i] += 1;
       // Last time's triangle first: usually the answer, so the rest is cut or pruned at once.
-      return surface_.closestAmong(p, list, count_[i], distance_.data() + i * kCapacity, moved, hint);
+      return detail::closestAmong(surface_, p, list, count_[i], distance_.data() + i * kCapacity, moved, hint);
     }
     hint = list[0];  // last time's nearest triangle
   }
@@ -97,7 +98,7 @@ SurfacePoint SurfaceTracker::Impl::closest(size_t i, const Vec3& p, int hint) {
 // every triangle within d0 + 2 reach, the closest one first.
 SurfacePoint SurfaceTracker::Impl::rebuild(size_t i, const Vec3& p, int hint) {
   thread_local std::vector<std::pair<double, int>> found;
-  double bound = surface_.closestAmong(p, &hint, 1).distance;  // >= the surface's distance d0
+  double bound = detail::closestAmong(surface_, p, &hint, 1).distance;  // >= the surface's distance d0
   if (bound > 2.0 * reach_) bound = surface_.closest(p, hint).distance;  // a far hint: ask the BVH for d0
   double r = bound + 2.0 * reach_;
   surface_.near(p, r, found);
@@ -133,7 +134,7 @@ SurfacePoint SurfaceTracker::Impl::rebuild(size_t i, const Vec3& p, int hint) {
   // tie of distances, not of squared distances, leaves more than one to measure again).
   int ties = 1;
   while (static_cast<size_t>(ties) < k && found[ties].first == found[0].first) ++ties;
-  return surface_.closestAmong(p, list, ties);
+  return detail::closestAmong(surface_, p, list, ties);
 }
 
 long SurfaceTracker::rebuilds() const { return std::accumulate(impl_->builds_.begin(), impl_->builds_.end(), 0L); }

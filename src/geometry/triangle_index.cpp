@@ -16,6 +16,7 @@
 #include <numeric>
 
 #include "closest_point_impl.h"
+#include "triangle_index_access.h"
 #include "hatch/core/error.h"
 
 namespace hatch {
@@ -409,9 +410,9 @@ SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl
 void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
   impl_->near(p, radius, out);
 }
-SurfacePoint TriangleIndex::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
-                                         double moved, int first) const {
-  return impl_->closestAmong(p, ids, count, from, moved, first);
+SurfacePoint detail::TriangleIndexAccess::closestAmong(const TriangleIndex& index, const Vec3& p, const int* ids,
+                                                      int count, const double* from, double moved, int first) {
+  return index.impl_->closestAmong(p, ids, count, from, moved, first);
 }
 
 size_t TriangleIndex::size() const { return impl_->slotOf.size(); }
@@ -420,8 +421,8 @@ Vec3 TriangleIndex::normal(int t) const {
   return t >= 0 && static_cast<size_t>(t) < impl_->slotOf.size() ? impl_->leafNormal[impl_->slotOf[t]] : Vec3::Zero();
 }
 
-void TriangleIndex::prefetch(int t) const {
-  const Impl& m = *impl_;
+void detail::TriangleIndexAccess::prefetch(const TriangleIndex& index, int t) {
+  const TriangleIndex::Impl& m = *index.impl_;
   if (t < 0 || static_cast<size_t>(t) >= m.slotOf.size()) return;
   const int slot = m.slotOf[t];
   const char* tri = reinterpret_cast<const char*>(&m.leafTris[slot]);  // 72 bytes: up to three lines

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include "hatch/geometry/surface_tracker.h"
+#include "geometry/triangle_index_access.h"
 #include "sph_internal.h"
 
 namespace hatch {
@@ -27,7 +28,8 @@ void collide(FluidState& s, SurfaceTracker& surface) {
     const long threads = omp_get_num_threads(), t = omp_get_thread_num(), q = n / threads, r = n % threads;
     const long begin = t * q + std::min(t, r), end = begin + q + (t < r ? 1 : 0);
     for (long i = begin; i < end; ++i) {
-      if (i + kAhead < end) surface.index().prefetch(s.triangle[i + kAhead]);  // the triangle a few particles on
+      // The triangle a few particles on.
+      if (i + kAhead < end) detail::prefetchTriangle(surface.index(), s.triangle[i + kAhead]);
       const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
       if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
       s.position[i] = hit.position;

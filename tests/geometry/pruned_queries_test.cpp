@@ -11,6 +11,7 @@
 #include <random>
 
 #include "hatch/geometry/surface_tracker.h"
+#include "geometry/triangle_index_access.h"
 #include "brute_force.h"
 #include "support/mesh_suite.h"
 
@@ -127,7 +128,8 @@ TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
       std::shuffle(ids.begin(), ids.end(), rng);
       const int outside = static_cast<int>(rng() % nt);
       for (int first : {-1, ids[rng() % ids.size()], outside, nt + 3})
-        check(index.closestAmong(p, ids.data(), static_cast<int>(ids.size()), nullptr, 0.0, first), "closestAmong");
+        check(detail::closestAmong(index, p, ids.data(), static_cast<int>(ids.size()), nullptr, 0.0, first),
+              "closestAmong");
       // from[k]: distances from a nearby point a, moved = |p - a|; the list holds every
       // triangle within dist(a) + 2 moved (the tracker's invariant), nearest-to-a first.
       const Vec3 a = p + (q % 4 == 0 ? 0.0 : std::pow(10.0, -3.0 - q % 6)) * randomUnit(rng);
@@ -142,7 +144,7 @@ TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
       std::vector<double> distA;
       for (const auto& [d, t] : byA) listA.push_back(t), distA.push_back(d);
       for (int first : {-1, want.triangle, outside})
-        check(index.closestAmong(p, listA.data(), static_cast<int>(listA.size()), distA.data(), moved, first),
+        check(detail::closestAmong(index, p, listA.data(), static_cast<int>(listA.size()), distA.data(), moved, first),
               "closestAmong(from)");
       // near(): exactly the triangles within a radius equal to an occurring distance.
       const double radius = std::sqrt(d2s[ids[rng() % ids.size()]]);

@@ -16,6 +16,7 @@
 
 #include "hatch/core/error.h"
 #include "geometry/morton.h"
+#include "geometry/triangle_index_access.h"
 #include "support/mesh_suite.h"
 
 namespace hatch {
@@ -73,14 +74,15 @@ TEST(TriangleIndexNear, ClosestAmongAListHoldingTheAnswerIsTheAnswer) {
     std::vector<int> ids;
     for (const auto& [d, t] : found) ids.push_back(t);
     std::shuffle(ids.begin(), ids.end(), rng);  // order must not matter
-    ASSERT_TRUE(same(index.closestAmong(p, ids.data(), static_cast<int>(ids.size())), want)) << "query " << q;
+    ASSERT_TRUE(same(detail::closestAmong(index, p, ids.data(), static_cast<int>(ids.size())), want)) << "query " << q;
     // Measured first: the answer, a listed triangle, any other one, or none at all.
     const int nt = static_cast<int>(s.triangles.size());
     for (int first : {want.triangle, ids[q % ids.size()], (want.triangle + 1 + q) % nt, -1})
-      ASSERT_TRUE(same(index.closestAmong(p, ids.data(), static_cast<int>(ids.size()), nullptr, 0.0, first), want))
+      ASSERT_TRUE(
+          same(detail::closestAmong(index, p, ids.data(), static_cast<int>(ids.size()), nullptr, 0.0, first), want))
           << "query " << q << ", first " << first;
   }
-  EXPECT_EQ(index.closestAmong(Vec3::Zero(), nullptr, 0).triangle, -1);
+  EXPECT_EQ(detail::closestAmong(index, Vec3::Zero(), nullptr, 0).triangle, -1);
 }
 
 // Points random-walking near the surface (steps of 1e-3 to 3e-2 of the diagonal, then put

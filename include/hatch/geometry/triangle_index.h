@@ -11,6 +11,10 @@
 
 namespace hatch {
 
+namespace detail {
+struct TriangleIndexAccess;
+}  // namespace detail
+
 struct SurfacePoint {
   Vec3 position = Vec3::Zero();  // closest point on the surface, model coordinates
   int triangle = -1;             // index into soup.triangles
@@ -46,22 +50,13 @@ class TriangleIndex {
   // Every triangle at distance <= radius from p (measured as closest() measures it):
   // (distance, triangle) pairs in increasing order, replacing `out`'s contents.
   void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
-  // closest(p) over the listed triangles, and `first` when given (>= 0; measured first, else
-  // ids[0]; the others pruned by plane distance): bit for bit closest(p) whenever they hold
-  // its triangle. Nothing to measure returns triangle -1. With `from` (ascending), from[k] -
-  // moved bounds the distance from p to ids[k] from below (from[k]: its distance from a point
-  // q, moved >= |p - q|), and the list is cut where that exceeds the best distance (plus a
-  // rounding slack).
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from = nullptr,
-                            double moved = 0.0, int first = -1) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
   Vec3 normal(int t) const;
   size_t size() const;  // number of triangles (degenerate ones included)
-  // Starts loading what measuring triangle t reads (a hint for the cache; t may be anything).
-  void prefetch(int t) const;
 
  private:
+  friend struct detail::TriangleIndexAccess;  // the solver's queries: src/geometry/triangle_index_access.h
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
