@@ -51,10 +51,10 @@ void solve(benchmark::State& state) {
   }
   const double perStep = 1e3 / std::max(r.steps, 1);
   state.counters["ms_step"] =
-      benchmark::Counter((r.seconds_neighbours + r.seconds_forces + r.seconds_collision) * perStep);
-  state.counters["neigh_ms"] = r.seconds_neighbours * perStep;
-  state.counters["forces_ms"] = r.seconds_forces * perStep;
-  state.counters["collide_ms"] = r.seconds_collision * perStep;
+      benchmark::Counter((r.secondsNeighbours + r.secondsForces + r.secondsCollision) * perStep);
+  state.counters["neigh_ms"] = r.secondsNeighbours * perStep;
+  state.counters["forces_ms"] = r.secondsForces * perStep;
+  state.counters["collide_ms"] = r.secondsCollision * perStep;
   state.counters["rebuilds"] = r.neighbourRebuilds;
   state.counters["nbrs"] = r.meanNeighbours;
   state.counters["rss_MB"] = peakRssMb();

@@ -162,7 +162,7 @@ void SphSolver::Impl::updateNeighbours() {
   moved2 = 0.0;
   report.neighbourRebuilds += 1;
   report.meanNeighbours = n > 0 ? static_cast<double>(neighbours.offset[n]) / n : 0.0;
-  report.seconds_neighbours += secondsSince(t0);
+  report.secondsNeighbours += secondsSince(t0);
 }
 
 // Advection x += v dt, then the checks before collision: NaN, a step longer than h, far
@@ -259,11 +259,11 @@ void SphSolver::step() {
   eulerUpdate(s, dt, m.drhoDt, m.accel, c, rho0, m.params.xsph != 0.0, m.pairs);
   xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
   m.advect();  // x += v dt, and the checks before collision
-  m.report.seconds_forces += secondsSince(t0);
+  m.report.secondsForces += secondsSince(t0);
   // Collision with the triangles: back on the surface, v_tan only.
   t0 = Clock::now();
   collide(s, *m.tracker);
-  m.report.seconds_collision += secondsSince(t0);
+  m.report.secondsCollision += secondsSince(t0);
   m.afterCollision();  // density check, eq. (4), alignment
   // Eq. (7) on the collided positions (the list is exact to within this step's motion).
   if (m.params.sphNormals) sphNormal(s, m.neighbours, m.kernel, m.sphNormals);

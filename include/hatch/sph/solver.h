@@ -40,9 +40,8 @@ struct SphReport {
   double dt = 0, soundSpeed = 0, smoothingLength = 0;
   double maxDensityError = 0;   // max |rho - rho0| / rho0 at the end
   bool sloshing = false;        // the flow turned away from the projected gravity
-  double seconds_neighbours = 0, seconds_forces = 0, seconds_collision = 0;
+  double secondsNeighbours = 0, secondsForces = 0, secondsCollision = 0;
   int neighbourRebuilds = 0;
-  // Added by sph:
   double alignment = 0;         // mean cos(v_tan, projected gravity) after the last step, over
                                 // particles where both are non-negligible (1: identical directions)
   int sloshingStep = -1;        // first step at which sloshing was detected, -1 if never
