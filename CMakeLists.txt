@@ -41,12 +41,13 @@ foreach(m IN LISTS HATCH_MODULES)
   add_subdirectory(src/${m})
 endforeach()
 
+# The whole library, every stage (hatch_core is the core stage alone).
 add_library(hatch_all INTERFACE)
 target_link_libraries(hatch_all INTERFACE hatch_render hatch_batch)
-add_library(hatch::core ALIAS hatch_all)
+add_library(hatch::hatch ALIAS hatch_all)
 
 add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp)
-target_link_libraries(hatch PRIVATE hatch::core CLI11::CLI11 hatch_warnings)
+target_link_libraries(hatch PRIVATE hatch::hatch CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")
 
 if(HATCH_BUILD_TESTS)
@@ -60,4 +61,4 @@ endif()
 # Measurement tools (not installed): the field comparison of docs/method.md.
 add_executable(compare_fields tools/compare_fields.cpp)
 target_include_directories(compare_fields PRIVATE ${PROJECT_SOURCE_DIR}/src)  # geometry/point_cloud.h
-target_link_libraries(compare_fields PRIVATE hatch::core nanoflann::nanoflann)
+target_link_libraries(compare_fields PRIVATE hatch::hatch nanoflann::nanoflann)
