@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-namespace hatch::view_detail {
+namespace hatch::detail {
 namespace {
 
 // Counting sort of items by key in [0, n): returns bucket starts (size n + 1) and
@@ -94,4 +94,4 @@ EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable) 
   return map;
 }
 
-}  // namespace hatch::view_detail
+}  // namespace hatch::detail

@@ -5,7 +5,7 @@
 
 #include "hatch/core/types.h"
 
-namespace hatch::view_detail {
+namespace hatch::detail {
 
 // One triangle side: triangle `tri` runs from vertex `from` to vertex `to`.
 struct Side {
@@ -31,4 +31,4 @@ std::vector<char> usableTriangles(const TriangleSoup& mesh);
 // O(T) buckets by the smaller vertex, then a small sort per bucket.
 EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable);
 
-}  // namespace hatch::view_detail
+}  // namespace hatch::detail

@@ -15,9 +15,9 @@
 namespace hatch {
 namespace {
 
-using view_detail::Edge;
-using view_detail::EdgeMap;
-using view_detail::Side;
+using detail::Edge;
+using detail::EdgeMap;
+using detail::Side;
 
 constexpr double kPi = 3.14159265358979323846;
 
@@ -247,7 +247,7 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   const double diag = computeBounds(soup).diagonal();
   const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& m = welded.mesh;
-  const EdgeMap map = view_detail::buildEdgeMap(m, view_detail::usableTriangles(m));
+  const EdgeMap map = detail::buildEdgeMap(m, detail::usableTriangles(m));
   const std::vector<char> pick = pickEdges(m, map, camera, params);
 
   // Visible pieces of the picked edges (each edge writes its own slot)
