@@ -31,6 +31,7 @@ double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>
 
 constexpr double kCollisionReach = 0.25;  // x h: motion allowed before a particle's triangle list is rebuilt
 constexpr double kBlockSpan = 4.0;        // x h: largest distance from a pair block's first particle
+constexpr int kKernelDimension = 2;       // the flow lives on a surface: kernels normalised in 2D (SPH-NOTES)
 
 void validate(const ParticleSet& p, const SphParams& params) {
   const size_t n = p.position.size();
@@ -85,7 +86,7 @@ struct SphSolver::Impl {
 };
 
 SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams& prm)
-    : surface(surf), params(prm), kernel(prm.kernel, 1.0, prm.kernelDimension) {
+    : surface(surf), params(prm), kernel(prm.kernel, 1.0, kKernelDimension) {
   validate(p, params);
   const long n = static_cast<long>(p.size());
   // Internal Hilbert-curve order for memory locality (SPH-NOTES: queries in spatial order;
@@ -106,7 +107,7 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   }
   // Spacing from the seeder, else the square root of the area per particle.
   spacing = p.spacing > 0.0 ? p.spacing : (n > 0 ? std::sqrt(area / n) : 1.0);
-  kernel = Kernel(params.kernel, params.smoothing * spacing, params.kernelDimension);
+  kernel = Kernel(params.kernel, params.smoothing * spacing, kKernelDimension);
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (n > 0) { lo = hi = s.position[0]; }
   for (const Vec3& x : s.position) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }

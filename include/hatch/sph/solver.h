@@ -29,7 +29,6 @@ struct SphParams {
   Vec3 gravityDirection = Vec3(0, 0, -1);  // unit, model coords: set to the view direction
   KernelType kernel = KernelType::M5;
   bool sphNormals = false;      // also compute eq. (7)
-  int kernelDimension = 2;      // kernel normalisation: 2 for a surface (SPH-NOTES), 1 or 3
   double neighbourSkin = 0.4;   // extra search radius / h; the list is rebuilt when a particle
                                 // has moved more than half of it since the last build (0: every step;
                                 // 0.4 measured fastest of 0.15-0.6 at 20k to 1M particles)
