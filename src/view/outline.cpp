@@ -240,6 +240,8 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
                   const OutlineParams& params) {
   if (!(params.sampleStep > 0) || !std::isfinite(params.sampleStep))
     throw Error(Error::Kind::Usage, "", "outline sample step must be positive");
+  if (params.depthTolerance && !(*params.depthTolerance > 0))
+    throw Error(Error::Kind::Usage, "", "outline depth tolerance must be positive");
   Layer layer = makeLayer(LayerRole::Outline, params.width);
   if (soup.triangles.empty()) return layer;
 
@@ -251,7 +253,7 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   const std::vector<char> pick = pickEdges(m, map, camera, params);
 
   // Visible pieces of the picked edges (each edge writes its own slot)
-  const double tol = params.depthTolerance > 0 ? params.depthTolerance : 1e-3 * diag;
+  const double tol = params.depthTolerance ? *params.depthTolerance : 1e-3 * diag;
   const Sampler sampler{m, map, camera, depth, tol, 0.02 * diag, params.sampleStep};
   std::vector<int> picked;
   for (size_t k = 0; k < pick.size(); ++k)

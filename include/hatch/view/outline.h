@@ -28,6 +28,8 @@
 // Output: drawing coordinates; empty soup -> empty layer. Deterministic for any
 // thread count.
 
+#include <optional>
+
 #include "hatch/draw/drawing.h"
 #include "hatch/view/camera.h"
 #include "hatch/view/depth_buffer.h"
@@ -37,7 +39,7 @@ namespace hatch {
 struct OutlineParams {
   double width = 0.5;          // pen width, drawing units... set by the CLI from the page
   double sampleStep = 0.5;     // visibility test every this many drawing units along an edge
-  double depthTolerance = 0.0; // model units; <= 0: 1e-3 of the bounding-box diagonal
+  std::optional<double> depthTolerance;  // model units, > 0; none: 1e-3 of the bounding-box diagonal
   bool creases = false;        // also draw sharp feature edges (dihedral > creaseAngleDeg)
   double creaseAngleDeg = 60;  // degrees between the two face normals
 };
@@ -45,7 +47,7 @@ struct OutlineParams {
 // Edges between a front- and a back-facing triangle of the welded mesh, plus
 // boundary edges (and non-manifold edges), clipped to their visible parts.
 // `depth` must have been built from the same soup and camera (triangle indices are
-// the soup's). Throws Error(Usage) on a non-positive sampleStep.
+// the soup's). Throws Error(Usage) on a non-positive sampleStep or depthTolerance.
 Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
                   const OutlineParams& params);
 
