@@ -16,6 +16,13 @@
 namespace hatch {
 namespace {
 
+// d_test = kTestRatio x d_sep: Jobard & Lefer's suggested ratio, so a
+// line comes to half the separation of its neighbours before it stops.
+constexpr double kTestRatio = 0.5;
+// Lines stop where the interpolated field is less coherent than this (the field's
+// singularities, where neighbouring directions cancel).
+constexpr double kMinCoherence = 0.2;
+
 using detail::DrawingGrid;
 
 struct LineSample {
@@ -93,8 +100,9 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ct
   const IllustrationParams& p = ctx.params;
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
   for (int g = 0; g < 3; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
-  step_ = std::max(1e-6, std::min(ctx.mm(p.lineStep), 0.5 * finest));
-  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
+  step_ = std::max(1e-6, std::min(ctx.mm(kLineStepMm), 0.5 * finest));
+  const double diagonal = referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
+  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * diagonal;
   maxModelStep_ = 0.5 * spacing;
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
   minGap_ = 1.5 * ctx.mm(p.penWidth);
@@ -125,7 +133,7 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
 }
 
 bool LineHatcher::allowed(const LineSample& s, const Pass& pass) const {
-  return s.tone.level >= pass.minLevel && s.coherence >= ctx_.params.minCoherence &&
+  return s.tone.level >= pass.minLevel && s.coherence >= kMinCoherence &&
          ctx_.visibility.visible(s.position, s.tone.view);
 }
 
@@ -143,13 +151,13 @@ Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& n
   SurfacePoint mid, end;
   if (!snapped(cur.position + 0.5 * h * cur.dir, mid)) return kBoundary;
   LineSample m = evaluate(mid, pass);
-  if (m.coherence < ctx_.params.minCoherence) return m.tone.level < pass.minLevel ? kTone : kSingular;
+  if (m.coherence < kMinCoherence) return m.tone.level < pass.minLevel ? kTone : kSingular;
   if (m.dir.dot(cur.dir) < 0.0) m.dir = -m.dir;
   if (!snapped(cur.position + h * m.dir, end)) return kBoundary;
   next = evaluate(end, pass);
   if (next.dir.dot(m.dir) < 0.0) next.dir = -next.dir;
   if (next.tone.level < pass.minLevel) return kTone;
-  if (next.coherence < ctx_.params.minCoherence) return kSingular;
+  if (next.coherence < kMinCoherence) return kSingular;
   if (!ctx_.visibility.visible(next.position, next.tone.view)) return kOccluded;
   return kStops;  // no stop
 }
@@ -167,7 +175,7 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
     Stop stop = advance(cur, pass, next);
     const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
     if (stop == kStops &&
-        grid.near(next.xy, std::max(ctx_.params.testRatio * dsepAt(pass, next.tone), minGap_), line,
+        grid.near(next.xy, std::max(kTestRatio * dsepAt(pass, next.tone), minGap_), line,
                   sign * (arc + moved), gap))
       stop = kNear;
     if (stop == kStops) {

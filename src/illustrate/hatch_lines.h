@@ -5,10 +5,10 @@
 //   Tracing: RK2 (midpoint) in model space; every position is snapped back to the
 //   surface with TriangleIndex::closest and the direction re-taken in the tangent
 //   plane there (CrossField::fieldAt), its sign kept consistent along the curve.
-//   The model step is chosen so one step moves about lineStep in the drawing (at
+//   The model step is chosen so one step moves about kLineStepMm in the drawing (at
 //   most half the particle spacing). Each sample is projected with Camera::toDrawing.
 //   Spacing (drawing units): a line starts only where no line of its family is
-//   closer than d_sep and stops where one is closer than d_test = max(testRatio x d_sep,
+//   closer than d_sep and stops where one is closer than d_test = max(kTestRatio x d_sep,
 //   1.5 x penWidth: converging lines stop before their ink merges into a blot)
 //   (a uniform drawing grid answers the queries). Passes, in order:
 //   continuousTone (default; Jobard & Lefer's variable density):
@@ -22,7 +22,7 @@
 //     3. cross field,     d_sep = crossSpacing,  in shadows (its own grid)
 //   Lines stop where the tone leaves their pass's levels, at occlusions and off the
 //   surface (StrokeVisibility), at boundaries (snapping jumps), at field
-//   singularities (coherence < minCoherence) and when they close on themselves.
+//   singularities (coherence < kMinCoherence) and when they close on themselves.
 //   Every pass also adds (its own grid, last):
 //     contour: the contour tangent n x v (perpendicular to the normal and the view, so
 //              it projects along the silhouette), d_sep = 2 x silhouetteWidth, in the

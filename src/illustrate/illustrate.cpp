@@ -28,15 +28,15 @@ void validateIllustrationParams(const IllustrationParams& p) {
   positive(p.segmentLength, "the segment length");
   positive(p.spacing, "the line spacing");
   positive(p.crossSpacing, "the cross-line spacing");
-  positive(p.lineStep, "the line step");
-  if (!(p.testRatio > 0.0 && p.testRatio <= 1.0)) usageError("the test ratio must lie in (0, 1]");
   if (!(p.minLength >= 0.0)) usageError("the minimum line length must be >= 0");
-  if (!(p.taperLength >= 0.0) || !(p.taperMin > 0.0 && p.taperMin <= 1.0)) usageError("invalid taper");
   if (p.silhouettePasses < 1) usageError("silhouette passes must be >= 1");
-  if (p.fieldNeighbours < 1) usageError("field neighbours must be >= 1");
 }
 
 namespace {
+
+// Particles averaged by the field interpolation (cross_field.h): enough for a smooth
+// field between particles, few enough to keep features of a few particles' size.
+constexpr int kFieldNeighbours = 12;
 
 // Tone level of every particle that the view can see (the lines style's statistics).
 Json particleLevels(const IllustrationContext& ctx) {
@@ -69,9 +69,13 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   if (particles.size() == 0 || soup.triangles.empty()) return out;
 
   // Fields and visibility.
-  const bool smooth = params.smoothNormals && params.style == StrokeStyle::Lines;
-  const CrossField field(particles, surface, params.normals, params.fieldNeighbours, smooth);
-  const StrokeVisibility visibility(soup, camera, depth, params.depthTolerance);
+  // Lines style: the normal at a surface point is the kernel average of the nearby
+  // particles' normals (n_T or eq. 7) rather than the one triangle's, so tone boundaries
+  // do not follow the facets (normals more than 60 degrees apart are not averaged:
+  // creases stay). The paper style draws at the particles, where n_T is exact.
+  const bool smooth = params.style == StrokeStyle::Lines;
+  const CrossField field(particles, surface, params.normals, kFieldNeighbours, smooth);
+  const StrokeVisibility visibility(soup, camera, depth);
   const IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
   out.stats["depth_tolerance"] = visibility.baseTolerance();

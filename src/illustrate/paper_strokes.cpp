@@ -33,7 +33,7 @@ void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t,
   const double j = (ctx.camera.toDrawing(p + eps * t) - c).head<2>().norm() / eps;  // drawing per model unit
   if (!(j > 0.0)) return;
   const double half = 0.5 * ctx.mm(ctx.params.segmentLength);
-  const int n = std::max(2, static_cast<int>(std::ceil(2.0 * half / std::min(ctx.mm(ctx.params.lineStep),
+  const int n = std::max(2, static_cast<int>(std::ceil(2.0 * half / std::min(ctx.mm(kLineStepMm),
                                                                             half / 4.0))) + 1);
   std::vector<Vec2> pts(n);
   std::vector<bool> keep(n);

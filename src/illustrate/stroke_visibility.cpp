@@ -12,11 +12,11 @@
 namespace hatch {
 
 StrokeVisibility::StrokeVisibility(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
-                                   double tolerance)
+                                   std::optional<double> tolerance)
     : soup_(soup), camera_(camera), depth_(depth) {
   inverseViewProjection_ = (camera.projection * camera.view).inverse();
   right_ = camera.view.block<1, 3>(0, 0).transpose().normalized();
-  base_ = tolerance >= 0.0 ? tolerance : 2e-3 * referencedBounds(soup).value_or(Bounds{}).diagonal();
+  base_ = tolerance ? *tolerance : 2e-3 * referencedBounds(soup).value_or(Bounds{}).diagonal();
 }
 
 double StrokeVisibility::modelPerDrawingUnit(const Vec3& p) const {

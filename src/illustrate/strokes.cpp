@@ -29,11 +29,11 @@ std::vector<double> taperedWidths(const std::vector<Vec2>& points, double w, con
   const size_t n = points.size();
   std::vector<double> arc(n, 0.0), widths(n, w);
   for (size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (points[i] - points[i - 1]).norm();
-  const double taper = p.taperLength * p.unitsPerMm;
+  const double taper = kTaperLengthMm * p.unitsPerMm;
   if (!(taper > 0.0)) return widths;
   for (size_t i = 0; i < n; ++i) {
     const double t = std::clamp(std::min(arc[i], arc[n - 1] - arc[i]) / taper, 0.0, 1.0);
-    widths[i] = w * (p.taperMin + (1.0 - p.taperMin) * t * t * (3.0 - 2.0 * t));
+    widths[i] = w * (kTaperMin + (1.0 - kTaperMin) * t * t * (3.0 - 2.0 * t));
   }
   return widths;
 }

@@ -29,13 +29,22 @@ struct IllustrationContext {
 // travel is positive), each vertex along the mean normal of its two segments.
 std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset);
 
-// Width per point: taperMin x width at both ends, rising (smoothstep) to `width`
-// over taperLength of arc length.
+// Millimetres on the paper (x unitsPerMm for drawing units). One integration step of
+// a hatching line, and the sample spacing of a paper-style segment: finer than the
+// pen width (0.35 mm), so the polylines look smooth at the pen's scale.
+inline constexpr double kLineStepMm = 0.3;
+// Line ends taper over this arc length, from kTaperMin x the pen (PDF/PNG only: the
+// plotter draws one width), so lines fade into the paper instead of ending bluntly.
+inline constexpr double kTaperLengthMm = 1.0;
+inline constexpr double kTaperMin = 0.35;
+
+// Width per point: kTaperMin x width at both ends, rising (smoothstep) to `width`
+// over kTaperLengthMm of arc length.
 std::vector<double> taperedWidths(const std::vector<Vec2>& points, double width, const IllustrationParams& params);
 
 // Appends `points` (>= 2 of them; fewer: nothing) to `layer`.
-//   thin:  one stroke; with `taper`, widths ramp from taperMin x pen at the ends to
-//          the pen over taperLength (PDF/PNG; the plotter ignores widths).
+//   thin:  one stroke; with `taper`, widths ramp from kTaperMin x pen at the ends to
+//          the pen over kTaperLengthMm (PDF/PNG; the plotter ignores widths).
 //   thick: silhouettePasses strokes of pen width offset side by side so that together
 //          they span silhouetteWidth (the plotter draws the thickness as passes, and
 //          PDF/PNG show the same); with one pass, one stroke whose widths are

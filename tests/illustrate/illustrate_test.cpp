@@ -279,11 +279,11 @@ TEST(Illustrate, ThickPassesAndTaper) {
     ASSERT_EQ(s.widths.size(), s.points.size());
     for (double w : s.widths) ASSERT_LE(w, pen * (1 + 1e-12));
   }
-  // Line ends taper to taperMin x pen.
+  // Line ends taper to kTaperMin x pen.
   long tapered = 0;
   for (const Stroke& s : ill.hatch.strokes)
     tapered +=
-        std::abs(s.widths.front() - p.taperMin * pen) < 1e-9 || std::abs(s.widths.back() - p.taperMin * pen) < 1e-9;
+        std::abs(s.widths.front() - kTaperMin * pen) < 1e-9 || std::abs(s.widths.back() - kTaperMin * pen) < 1e-9;
   EXPECT_GT(tapered, static_cast<long>(ill.hatch.strokes.size() * 3 / 4));
   p.silhouettePasses = 1;
   const Illustration one = illustrateScene(scene, p);

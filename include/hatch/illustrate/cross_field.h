@@ -44,7 +44,7 @@ class CrossField {
   // particles.sphNormal, falls back to triangle normals (usesSphNormals() is false).
   // An empty particle set is valid: every query is undefined (coherence 0).
   // smoothNormals: normalAt averages the particles' normals even with
-  // NormalSource::Triangle (see IllustrationParams::smoothNormals).
+  // NormalSource::Triangle (illustrate() smooths them in the lines style).
   CrossField(const ParticleSet& particles, const TriangleIndex& surface, NormalSource normals,
              int neighbours = 12, bool smoothNormals = false);
   ~CrossField();

@@ -29,10 +29,6 @@ struct IllustrationParams {
                                   // Only the paper style can show it: a curve traced on the surface
                                   // follows b projected to the tangent plane, which is +-v_tan x n_T
                                   // whatever n (b is perpendicular to v_tan)
-  bool smoothNormals = true;      // lines style: the normal at a surface point is the kernel average of
-                                  // the nearby particles' normals (n_T or eq. 7) rather than the one
-                                  // triangle's, so tone boundaries do not follow the facets
-                                  // (normals more than 60 degrees apart are not averaged: creases stay)
   StrokeStyle style = StrokeStyle::Lines;
   // Every length below is in millimetres on the paper; illustrate() multiplies by
   // `unitsPerMm` (drawing units per millimetre, set by render() from the page).
@@ -48,19 +44,10 @@ struct IllustrationParams {
                                   // 1.5 x spacing at theta1 to 0.55 x spacing at theta2 and 0.45 x at 0,
                                   // cross lines from crossSpacing at theta2 to 0.6 x at 0 (hatch_lines.h)
                                   // (false: the paper's steps, spacing then spacing / 2)
-  double testRatio = 0.5;         // d_test = testRatio x d_sep
   double minLength = 3.0;         // no line shorter than this: shorter lengths leave many fragments
                                   // between converging lines (spot hatch coherence 0.527 at 1.5, 0.545
                                   // at 3, same tone Spearman); 5 costs small features their tone
   double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
-  double lineStep = 0.3;          // drawing-space length of one integration step
-  double taperLength = 1.0;       // the line width ramps from taperMin x pen to the full pen over this length
-  double taperMin = 0.35;         // width at a line end, fraction of the pen (PDF/PNG only)
-  // Not lengths:
-  double depthTolerance = -1;     // model units; < 0: automatic (2e-3 x bounding-box diagonal plus
-                                  // the depth slope over 1.5 depth-buffer pixels at grazing angles)
-  int fieldNeighbours = 12;       // particles averaged by the field interpolation (cross_field.h)
-  double minCoherence = 0.2;      // lines stop where the interpolated field is this incoherent (singularities)
 };
 
 struct Illustration {
@@ -69,9 +56,8 @@ struct Illustration {
 };
 
 // Throws Error(Usage) unless 0 < theta2 < theta1 <= 1, 0 <= silhouetteBand < 1, the light
-// (if set) is non-zero, every length is positive (minLength, taperLength >= 0),
-// testRatio and taperMin lie in (0, 1] and the counts are >= 1. render() calls it
-// before any work, illustrate() again.
+// (if set) is non-zero, every length is positive (minLength >= 0) and silhouettePasses
+// >= 1. render() calls it before any work, illustrate() again.
 void validateIllustrationParams(const IllustrationParams& params);
 
 // The whole stage: fields (cross_field.h), tone (tone.h), visibility (stroke_visibility.h)

@@ -4,13 +4,14 @@
 // cut where they pass behind the surface, leave it (past the silhouette) or leave
 // the drawing.
 //
-// Tolerance (model units): base + slope, where base = depthTolerance, or
-// 2e-3 x the bounding-box diagonal when depthTolerance < 0, and slope = the depth
+// Tolerance (model units): base + slope, where base = the given tolerance, or
+// 2e-3 x the bounding-box diagonal when none is given, and slope = the depth
 // change across 1.5 depth-buffer pixels on a surface seen at view cosine d,
 // pixel footprint x tan(acos d), capped at 8 x base. The slope term keeps points
 // near the silhouette, where the buffer's depth varies steeply within a pixel, from
 // being declared hidden by their own surface.
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -23,8 +24,10 @@ namespace hatch {
 
 class StrokeVisibility {
  public:
-  // `tolerance` < 0: automatic (above). Keeps references: all arguments must outlive it.
-  StrokeVisibility(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth, double tolerance);
+  // `tolerance`: the base, model units (none: automatic, above). Keeps references: all
+  // arguments must outlive it.
+  StrokeVisibility(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                   std::optional<double> tolerance = std::nullopt);
 
   double baseTolerance() const { return base_; }
   // Model units of surface per drawing unit at p, across the view.
