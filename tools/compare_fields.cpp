@@ -78,10 +78,10 @@ void compare(const std::string& path, const hatch::SeedParams& seed, const hatch
   solver.run();
   const hatch::ParticleSet& fluid = solver.particles();
   hatch::ParticleSet projected = fluid, curvature = fluid;
-  hatch::projectedGravityField(projected, sph.gravityDirection);
+  hatch::computeProjectedGravityField(projected, sph.gravityDirection);
   bool haveCurvature = true;
   try {
-    hatch::curvatureField(curvature, soup);
+    hatch::computeCurvatureField(curvature, soup);
   } catch (const std::exception&) {
     haveCurvature = false;
   }

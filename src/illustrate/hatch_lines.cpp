@@ -297,6 +297,6 @@ void LineHatcher::run() {
 
 }  // namespace
 
-void hatchLines(const IllustrationContext& ctx, Illustration& out) { LineHatcher(ctx, out).run(); }
+void traceHatchLines(const IllustrationContext& ctx, Illustration& out) { LineHatcher(ctx, out).run(); }
 
 }  // namespace hatch

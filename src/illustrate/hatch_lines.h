@@ -44,6 +44,6 @@ namespace hatch {
 // Appends to out.hatch, out.cross, out.silhouette; out.stats gets "lines"
 // (traced, kept, too_short per pass) and "samples_cut" (samples where a line stopped
 // because it became hidden or left the visible surface).
-void hatchLines(const IllustrationContext& ctx, Illustration& out);
+void traceHatchLines(const IllustrationContext& ctx, Illustration& out);
 
 }  // namespace hatch

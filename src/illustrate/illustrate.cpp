@@ -82,10 +82,10 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
 
   // Strokes in the chosen style.
   if (params.style == StrokeStyle::Paper) {
-    paperStrokes(ctx, out);
+    drawPaperStrokes(ctx, out);
   } else {
     out.stats["particles"] = particleLevels(ctx);
-    hatchLines(ctx, out);
+    traceHatchLines(ctx, out);
   }
   Json strokes = Json::object();
   for (const Layer* l : {&out.hatch, &out.cross, &out.silhouette}) strokes[l->name] = l->strokes.size();

@@ -72,7 +72,7 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
 
 }  // namespace
 
-void paperStrokes(const IllustrationContext& ctx, Illustration& out) {
+void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out) {
   const long n = static_cast<long>(ctx.particles.size());
   std::vector<ParticleStrokes> per(static_cast<size_t>(n));
 #pragma omp parallel for schedule(dynamic, 256)

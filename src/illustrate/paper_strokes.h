@@ -18,6 +18,6 @@ namespace hatch {
 // Fills out.hatch, out.cross, out.silhouette (appending) and out.stats
 // ("particles": per-level counts, "hidden", "undefined_field"; "samples_cut").
 // Particles are visited in index order; the result does not depend on threads.
-void paperStrokes(const IllustrationContext& ctx, Illustration& out);
+void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out);
 
 }  // namespace hatch

@@ -136,11 +136,11 @@ ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet 
   sph.gravityDirection = scene.camera.forward;  // gravity along the view (paper, section 5)
   sph.sphNormals = sph.sphNormals || p.illustration.normals == NormalSource::Sph;
   if (p.field == FieldSource::Projected) {
-    projectedGravityField(particles, sph.gravityDirection);
+    computeProjectedGravityField(particles, sph.gravityDirection);
     return particles;
   }
   if (p.field == FieldSource::Curvature) {
-    curvatureField(particles, scene.soup);
+    computeCurvatureField(particles, scene.soup);
     return particles;
   }
   SphSolver solver(std::move(particles), scene.surface, sph);

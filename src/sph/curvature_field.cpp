@@ -111,10 +111,10 @@ std::vector<Vec3> maxCurvatureDirections(const TriangleSoup& mesh) {
 
 }  // namespace
 
-void curvatureField(ParticleSet& particles, const TriangleSoup& soup) {
+void computeCurvatureField(ParticleSet& particles, const TriangleSoup& soup) {
   const long n = static_cast<long>(particles.size());
   if (particles.triangle.size() != particles.position.size() || particles.normal.size() != particles.position.size())
-    throw Error(Error::Kind::Usage, "", "curvatureField: particles need a triangle and a normal each");
+    throw Error(Error::Kind::Usage, "", "computeCurvatureField: particles need a triangle and a normal each");
   const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& mesh = welded.mesh;
   const std::vector<Vec3> dir = maxCurvatureDirections(mesh);

@@ -7,10 +7,10 @@
 
 namespace hatch {
 
-void projectedGravityField(ParticleSet& particles, const Vec3& gravityDirection) {
+void computeProjectedGravityField(ParticleSet& particles, const Vec3& gravityDirection) {
   const long n = static_cast<long>(particles.size());
   if (particles.normal.size() != particles.position.size())
-    throw Error(Error::Kind::Usage, "", "projectedGravityField: particles need one normal each");
+    throw Error(Error::Kind::Usage, "", "computeProjectedGravityField: particles need one normal each");
   particles.velocity.resize(n);
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {

@@ -17,8 +17,8 @@ double ToneImage::atDrawing(double x, double y) const {
   return at(static_cast<int>(i), static_cast<int>(j));
 }
 
-ToneImage lambertTone(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
-                      const Vec3& lightDirection) {
+ToneImage computeLambertTone(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                             const Vec3& lightDirection) {
   ToneImage img;
   img.cols = depth.cols();
   img.rows = depth.rows();

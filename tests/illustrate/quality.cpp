@@ -114,7 +114,7 @@ InkImage inkImage(const Illustration& ill, const Camera& camera, double ppu) {
 Quality measure(const Scene& scene, const Illustration& ill, const IllustrationParams& params, bool withCoherence) {
   const double ppu = 1.5;
   const InkImage img = inkImage(ill, scene.camera, ppu);
-  const ToneImage tone = lambertTone(scene.soup, scene.camera, *scene.depth, Vec3::Zero());
+  const ToneImage tone = computeLambertTone(scene.soup, scene.camera, *scene.depth, Vec3::Zero());
   const int W = img.cols, H = img.rows;
   const size_t N = static_cast<size_t>(W) * H;
   // Model mask and darkness at every ink pixel.

@@ -66,7 +66,7 @@ ParticleSet sampleParticles(const TriangleSoup& soup, const TriangleIndex& index
     ps.position.push_back(p);
     ps.triangle.push_back(static_cast<int>(t));
     ps.normal.push_back(n);
-    ps.velocity.push_back(gravity - gravity.dot(n) * n);  // projectedGravityField semantics
+    ps.velocity.push_back(gravity - gravity.dot(n) * n);  // computeProjectedGravityField semantics
   }
   const size_t n = ps.position.size();
   ps.mass.assign(n, total / n);

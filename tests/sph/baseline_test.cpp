@@ -16,7 +16,7 @@ TEST(ProjectedGravity, IsTangentAndCompletesGravity) {
   const TriangleIndex surface(sphere);
   ParticleSet p = test::vertexParticles(sphere, surface);
   const Vec3 g = Vec3(1, -2, 0.5).normalized();
-  projectedGravityField(p, g);
+  computeProjectedGravityField(p, g);
   for (size_t i = 0; i < p.size(); ++i) {
     EXPECT_NEAR(p.velocity[i].dot(p.normal[i]), 0.0, 1e-14);
     EXPECT_LT((p.velocity[i] + g.dot(p.normal[i]) * p.normal[i] - g).norm(), 1e-14);
@@ -28,7 +28,7 @@ TEST(CurvatureField, FollowsTheTubeCirclesOfATorus) {
   const TriangleSoup torus = test::torus(1.0, 0.35, 64, 32);
   const TriangleIndex surface(torus);
   ParticleSet p = test::vertexParticles(torus, surface);
-  curvatureField(p, torus);
+  computeCurvatureField(p, torus);
   double sum = 0;
   for (size_t i = 0; i < p.size(); ++i) {
     const Vec3& x = p.position[i];
@@ -47,7 +47,7 @@ TEST(CurvatureField, WorksOnSoupsAndStaysFiniteOnNonManifoldInput) {
   for (const TriangleSoup& soup : {test::toSoup(test::torus()), test::nonManifold()}) {
     const TriangleIndex surface(soup);
     ParticleSet p = test::vertexParticles(soup, surface);
-    curvatureField(p, soup);
+    computeCurvatureField(p, soup);
     int unit = 0;
     for (size_t i = 0; i < p.size(); ++i) {
       ASSERT_TRUE(p.velocity[i].allFinite());

@@ -28,7 +28,7 @@ Scene sphereScene(const TriangleSoup& s, bool ortho) {
 // rho = distance from the centre / R on the page.
 TEST(Shading, HeadlightOnASphere) {
   Scene sc = sphereScene(test::icosphere(4), true);
-  ToneImage img = lambertTone(sc.soup, sc.cam, sc.depth, Vec3::Zero());
+  ToneImage img = computeLambertTone(sc.soup, sc.cam, sc.depth, Vec3::Zero());
   ASSERT_EQ(img.cols, sc.depth.cols());
   ASSERT_EQ(img.rows, sc.depth.rows());
   EXPECT_EQ(img.pixelsPerUnit, 2.0);
@@ -59,7 +59,7 @@ TEST(Shading, HeadlightOnASphere) {
 // A light travelling along -X (from the +X side): the +X half is lit by n.x, the other half black.
 TEST(Shading, DirectionalLight) {
   Scene sc = sphereScene(test::icosphere(4), false);
-  ToneImage img = lambertTone(sc.soup, sc.cam, sc.depth, Vec3(-2, 0, 0));
+  ToneImage img = computeLambertTone(sc.soup, sc.cam, sc.depth, Vec3(-2, 0, 0));
   int lit = 0, dark = 0;
   for (int j = 0; j < img.rows; ++j)
     for (int i = 0; i < img.cols; ++i) {
@@ -78,7 +78,8 @@ TEST(Shading, TwoSidedNormals) {
   TriangleSoup s = test::torus();
   Camera cam = makeCamera(s, test::viewParams(30, 40, false), 100, 100);
   DepthBuffer a(s, cam, 2.0), b(test::reversed(s), cam, 2.0);
-  ToneImage ia = lambertTone(s, cam, a, Vec3(1, -1, -1)), ib = lambertTone(test::reversed(s), cam, b, Vec3(1, -1, -1));
+  ToneImage ia = computeLambertTone(s, cam, a, Vec3(1, -1, -1)),
+            ib = computeLambertTone(test::reversed(s), cam, b, Vec3(1, -1, -1));
   int compared = 0;
   for (int j = 0; j < ia.rows; ++j)
     for (int i = 0; i < ia.cols; ++i)
@@ -94,7 +95,7 @@ TEST(Shading, WholeSuite) {
   for (const auto& m : test::meshSuite()) {
     Camera cam = makeCamera(m.soup, test::viewParams(30, 20, false), 100, 100);
     DepthBuffer d(m.soup, cam, 1.0);
-    ToneImage img = lambertTone(m.soup, cam, d, Vec3::Zero());
+    ToneImage img = computeLambertTone(m.soup, cam, d, Vec3::Zero());
     double sum = 0;
     int covered = 0;
     for (int j = 0; j < img.rows; ++j)

@@ -79,10 +79,10 @@ class SphSolver {
 
 // The baselines (no simulation): velocity replaced by the field.
 // Projected gravity g - (g.n_T) n_T at each particle (magnitude <= |gravityDirection|).
-void projectedGravityField(ParticleSet& particles, const Vec3& gravityDirection);
+void computeProjectedGravityField(ParticleSet& particles, const Vec3& gravityDirection);
 // Unit direction of the larger principal curvature (Rusinkiewicz 2004 per-vertex estimator on
 // the mesh welded at 1e-6 x diagonal), interpolated in the particle's triangle (particles
 // need triangle and normal). For manifold, consistently oriented input; zero where undefined.
-void curvatureField(ParticleSet& particles, const TriangleSoup& soup);
+void computeCurvatureField(ParticleSet& particles, const TriangleSoup& soup);
 
 }  // namespace hatch

@@ -30,7 +30,7 @@ struct ToneImage {
 // model coordinates); when lightDirection is zero, a headlight: l = toward the eye at each
 // pixel's surface point (orthographic: -forward). Degenerate triangles count as facing the light.
 // Deterministic for any thread count.
-ToneImage lambertTone(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
-                      const Vec3& lightDirection);
+ToneImage computeLambertTone(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                             const Vec3& lightDirection);
 
 }  // namespace hatch
