@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     hatch::RenderParams params = toRenderParams(opt);
     params.title = std::filesystem::path(opt.model).filename().string();
     params.description = commandLine(argc, argv);
-    hatch::OutputOptions out;
+    hatch::OutputParams out;
     out.dpi = opt.dpi;
     hatch::ViewJob view;
     view.azimuthDeg = params.camera.azimuthDeg;

@@ -56,7 +56,7 @@ void guarded(const JobHooks& hooks, const std::function<void()>& write) {
 
 // One view: render, then write every format (and the stamp last, so a stamp
 // never vouches for an output that was not written).
-ViewResult runView(const PreparedModel& model, const ViewJob& view, RenderParams params, const OutputOptions& output,
+ViewResult runView(const PreparedModel& model, const ViewJob& view, RenderParams params, const OutputParams& output,
                    Logger* log, const JobHooks& hooks) {
   params.camera.azimuthDeg = view.azimuthDeg;
   params.camera.elevationDeg = view.elevationDeg;
@@ -91,7 +91,7 @@ const char* statusName(JobStatus status) {
   return "failed";
 }
 
-std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputOptions& output,
+std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
                                     bool skipExisting, Logger* log, const JobHooks& hooks) {
   std::vector<ViewResult> results(job.views.size());
   std::vector<bool> todo(job.views.size(), true);

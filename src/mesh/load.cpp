@@ -135,7 +135,7 @@ std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<st
 
 }  // namespace
 
-TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadOptions& options) {
+TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadParams& options) {
   requireRegularFile(path);
   const MeshFormat format = formatOf(path);
   const std::string bytes = readFile(path);

@@ -129,7 +129,7 @@ int pixelCount(double units, double scale, const char* what) {
 
 }  // namespace
 
-std::string pdfBytes(const Drawing& drawing, const OutputOptions&) {
+std::string pdfBytes(const Drawing& drawing, const OutputParams&) {
   detail::checkPage(drawing);
   const double scale = inchesPerUnit(drawing.unit) * 72.0;  // points per drawing unit
   std::string bytes;
@@ -153,7 +153,7 @@ std::string pdfBytes(const Drawing& drawing, const OutputOptions&) {
   return bytes;
 }
 
-std::string pngBytes(const Drawing& drawing, const OutputOptions& options) {
+std::string pngBytes(const Drawing& drawing, const OutputParams& options) {
   detail::checkPage(drawing);
   if (!(std::isfinite(options.dpi) && options.dpi > 0))
     throw Error(Error::Kind::Usage, "",

@@ -131,7 +131,7 @@ std::vector<std::string> layerIds(const Drawing& drawing) {
 
 }  // namespace
 
-std::string svgString(const Drawing& drawing, const OutputOptions& options) {
+std::string svgString(const Drawing& drawing, const OutputParams& options) {
   detail::checkPage(drawing);
   const int precision = std::clamp(options.precision, 0, 12);
   const int sizePrecision = std::max(precision, 4);  // page and pen sizes never round away

@@ -19,7 +19,7 @@ OutputFormat outputFormatFor(const std::string& path) {
   throw Error(Error::Kind::Usage, path, "unknown output format (" + shown + "): use .svg, .pdf or .png");
 }
 
-void writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options) {
+void writeDrawing(const Drawing& drawing, const std::string& path, const OutputParams& options) {
   const OutputFormat format = outputFormatFor(path);
   std::string bytes;
   try {

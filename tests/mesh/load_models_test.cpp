@@ -106,7 +106,7 @@ TEST(LoadModels, SoupAndNonManifoldModelsKeepEveryFace) {
   if (dragon.empty()) GTEST_SKIP() << "dragon_nonmanifold.ply not found";
   // Every face as in the file: 11102, with the README's 803 non-manifold edges.
   LoadReport all;
-  TriangleSoup d = loadMesh(dragon, &all, LoadOptions{.dropDuplicates = false});
+  TriangleSoup d = loadMesh(dragon, &all, LoadParams{.dropDuplicates = false});
   EXPECT_EQ(d.triangles.size(), 11102u);
   EXPECT_EQ(all.duplicateDropped, 0u);
   EXPECT_EQ(nonManifoldEdges(d), 803u);

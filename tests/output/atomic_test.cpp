@@ -80,7 +80,7 @@ TEST(Atomic, MissingDirectoryThrowsAndCreatesNothing) {
   for (const char* name : {"/no/such/dir/out.svg", "/no/out.pdf", "/no/out.png"}) {
     const std::string path = dir + name;
     const std::string msg =
-        expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+        expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputParams{}); }, path);
     EXPECT_NE(msg.find("does not exist"), std::string::npos) << msg;
   }
   EXPECT_TRUE(listDir(dir).empty());
@@ -101,7 +101,7 @@ TEST(Atomic, TargetIsADirectory) {
   fs::create_directory(dir + "/out.svg");
   writeFileAtomic(dir + "/out.svg/inside", "keep");
   const std::string path = dir + "/out.svg";
-  const std::string msg = expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+  const std::string msg = expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputParams{}); }, path);
   EXPECT_NE(msg.find("directory"), std::string::npos) << msg;
   EXPECT_TRUE(fs::is_directory(path));
   EXPECT_EQ(readFile(dir + "/out.svg/inside"), "keep");
@@ -134,14 +134,14 @@ TEST(Atomic, FailedWriteNeverTruncatesTheExistingFile) {
   auto previous = ::signal(SIGXFSZ, SIG_IGN);  // else the kernel kills the process
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   const std::string msg =
-      expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputOptions{}); }, path);
+      expectOutputError([&] { writeDrawing(test::sampleDrawing(), path, OutputParams{}); }, path);
   ::setrlimit(RLIMIT_FSIZE, &saved);
   ::signal(SIGXFSZ, previous);
   EXPECT_NE(msg.find("write failed"), std::string::npos) << msg;
   EXPECT_EQ(readFile(path), old);
   EXPECT_EQ(listDir(dir), std::vector<std::string>{"drawing.svg"}) << "temporary left behind";
   // And the same write succeeds once the limit is gone
-  writeDrawing(test::sampleDrawing(), path, OutputOptions{});
+  writeDrawing(test::sampleDrawing(), path, OutputParams{});
   EXPECT_GT(readFile(path).size(), 1024u);
 }
 

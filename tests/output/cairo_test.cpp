@@ -101,7 +101,7 @@ TEST(Png, SizeFollowsDpiAndInkMatchesRasterize) {
   const Drawing d = sampleDrawing();
   const std::string dir = test::tempDir("png");
   for (const double dpi : {72.0, 150.0}) {
-    OutputOptions o;
+    OutputParams o;
     o.dpi = dpi;
     const std::string file = dir + "/d" + std::to_string(int(dpi)) + ".png";
     writeDrawing(d, file, o);
@@ -118,8 +118,8 @@ TEST(Png, SizeFollowsDpiAndInkMatchesRasterize) {
     EXPECT_NEAR(inkOf(png), inkOf(ref), 0.002 * inkOf(ref));
   }
   // Identical bytes run to run
-  writeDrawing(d, dir + "/again.png", OutputOptions{});
-  writeDrawing(d, dir + "/again2.png", OutputOptions{});
+  writeDrawing(d, dir + "/again.png", OutputParams{});
+  writeDrawing(d, dir + "/again2.png", OutputParams{});
   EXPECT_EQ(readFile(dir + "/again.png"), readFile(dir + "/again2.png"));
 }
 
@@ -127,11 +127,11 @@ TEST(Png, BlankDrawingHasNoInkAndHugeSizesAreRefused) {
   Drawing d = sampleDrawing();
   for (Layer& l : d.layers) l.strokes.clear();
   const std::string dir = test::tempDir("png-blank");
-  writeDrawing(d, dir + "/blank.png", OutputOptions{});
+  writeDrawing(d, dir + "/blank.png", OutputParams{});
   const GrayImage png = readPngGray(dir + "/blank.png");
   ASSERT_GT(png.cols, 0);
   EXPECT_EQ(inkOf(png), 0.0);
-  OutputOptions huge;
+  OutputParams huge;
   huge.dpi = 20000;  // A4 at 20000 dpi: 165354 px wide
   try {
     writeDrawing(d, dir + "/huge.png", huge);
@@ -146,8 +146,8 @@ TEST(Png, BlankDrawingHasNoInkAndHugeSizesAreRefused) {
 TEST(Pdf, PageInPointsReproducibleAndInked) {
   const Drawing d = sampleDrawing();
   const std::string dir = test::tempDir("pdf");
-  writeDrawing(d, dir + "/a.pdf", OutputOptions{});
-  writeDrawing(d, dir + "/b.pdf", OutputOptions{});
+  writeDrawing(d, dir + "/a.pdf", OutputParams{});
+  writeDrawing(d, dir + "/b.pdf", OutputParams{});
   const std::string a = readFile(dir + "/a.pdf"), b = readFile(dir + "/b.pdf");
   ASSERT_GT(a.size(), 500u);
   EXPECT_EQ(a.rfind("%PDF-", 0), 0u);
@@ -174,12 +174,12 @@ TEST(Output, EveryFormatIsByteIdenticalAcrossProcesses) {
   const std::string dir = test::tempDir("repro-process");
   for (const char* ext : {".svg", ".pdf", ".png"}) {
     const std::string mine = dir + "/parent" + ext, theirs = dir + "/child" + ext;
-    writeDrawing(d, mine, OutputOptions{});
+    writeDrawing(d, mine, OutputParams{});
     const pid_t pid = ::fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       try {
-        writeDrawing(d, theirs, OutputOptions{});
+        writeDrawing(d, theirs, OutputParams{});
       } catch (...) {
         ::_exit(1);
       }
@@ -198,7 +198,7 @@ TEST(Pdf, MetadataSurvivesInvalidUtf8AndSpecialCharacters) {
   Drawing d = sampleDrawing();
   d.title = std::string("bad\xff\xfe title \x01 (paren) \\ ok\xc3\xa9");
   const std::string dir = test::tempDir("pdf-meta");
-  writeDrawing(d, dir + "/m.pdf", OutputOptions{});
+  writeDrawing(d, dir + "/m.pdf", OutputParams{});
   ASSERT_EQ(
       std::system(
           ("printf '\\n' > '" + dir + "/info.txt' && pdfinfo '" + dir + "/m.pdf' >> '" + dir + "/info.txt'").c_str()),
@@ -223,7 +223,7 @@ TEST(Pdf, BlankPageIsStillAValidPdf) {
   d.height = 11;
   d.unit = "in";
   const std::string dir = test::tempDir("pdf-blank");
-  writeDrawing(d, dir + "/blank.pdf", OutputOptions{});
+  writeDrawing(d, dir + "/blank.pdf", OutputParams{});
   EXPECT_NE(readFile(dir + "/blank.pdf").find("/MediaBox [ 0 0 612 792 ]"), std::string::npos);
   ASSERT_EQ(std::system(("pdftoppm -png -r 20 -singlefile '" + dir + "/blank.pdf' '" + dir + "/p'").c_str()), 0);
   EXPECT_EQ(inkOf(readPngGray(dir + "/p.png")), 0.0);
@@ -237,7 +237,7 @@ TEST(Output, NonFinitePointsAreRefusedInEveryFormat) {
   badWidth.layers[2].strokes[0].widths[4] = std::numeric_limits<double>::infinity();
   for (const char* ext : {".pdf", ".png"}) {
     try {
-      writeDrawing(badWidth, dir + "/w" + ext, OutputOptions{});
+      writeDrawing(badWidth, dir + "/w" + ext, OutputParams{});
       FAIL() << ext << " drew an infinite width";
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), Error::Kind::Runtime) << ext;
@@ -245,7 +245,7 @@ TEST(Output, NonFinitePointsAreRefusedInEveryFormat) {
   }
   for (const char* ext : {".svg", ".pdf", ".png"}) {
     try {
-      writeDrawing(d, dir + "/x" + ext, OutputOptions{});
+      writeDrawing(d, dir + "/x" + ext, OutputParams{});
       FAIL() << ext << " wrote a NaN";
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), Error::Kind::Runtime) << ext;

@@ -82,17 +82,17 @@ TEST(Suite, OutlinesMergeOrderAndWriteForEveryMesh) {
     d.title = mesh.name;
     d.layers = {ordered, pieces};
     const std::string base = dir + "/" + mesh.name;
-    writeDrawing(d, base + ".svg", OutputOptions{});
+    writeDrawing(d, base + ".svg", OutputParams{});
     EXPECT_EQ(std::system(("xmllint --noout '" + base + ".svg'").c_str()), 0);
     EXPECT_EQ(countPaths(test::readFile(base + ".svg")), after.strokes + merged.strokes);
-    OutputOptions png;
+    OutputParams png;
     png.dpi = 50;
     writeDrawing(d, base + ".png", png);
     const GrayImage img = test::readPngGray(base + ".png");
     const double ink = test::inkOf(img), ref = test::inkOf(rasterize(d, 50 / 25.4));
     EXPECT_GT(ink, 50.0);
     EXPECT_NEAR(ink, ref, 0.002 * ref);
-    writeDrawing(d, base + ".pdf", OutputOptions{});
+    writeDrawing(d, base + ".pdf", OutputParams{});
     EXPECT_EQ(test::readFile(base + ".pdf").rfind("%PDF-", 0), 0u);
   }
 }

@@ -99,7 +99,7 @@ int xmllint(const std::string& file) { return std::system(("xmllint --noout '" +
 TEST(Svg, WellFormedAccordingToXmllint) {
   const std::string dir = test::tempDir("svg-wellformed");
   const std::string file = dir + "/drawing.svg";
-  writeDrawing(sampleDrawing(), file, OutputOptions{});
+  writeDrawing(sampleDrawing(), file, OutputParams{});
   EXPECT_EQ(xmllint(file), 0);
   // The check can fail: a truncated document is rejected
   const std::string text = readFile(file);
@@ -110,7 +110,7 @@ TEST(Svg, WellFormedAccordingToXmllint) {
 
 TEST(Svg, EveryLayerIsARootLevelInkscapeLayerWithItsPen) {
   const Drawing d = sampleDrawing();
-  const std::vector<Element> xml = parseXml(svgString(d, OutputOptions{}));
+  const std::vector<Element> xml = parseXml(svgString(d, OutputParams{}));
   ASSERT_FALSE(xml.empty());
   EXPECT_EQ(xml[0].name, "svg");
   EXPECT_EQ(xml[0].attrs.at("xmlns"), "http://www.w3.org/2000/svg");
@@ -158,7 +158,7 @@ TEST(Svg, PageSizeCarriesTheUnitAndViewBoxMatches) {
     d.unit = unit;
     d.width = w;
     d.height = h;
-    const std::vector<Element> xml = parseXml(svgString(d, OutputOptions{}));
+    const std::vector<Element> xml = parseXml(svgString(d, OutputParams{}));
     EXPECT_EQ(xml[0].attrs.at("width"), ws);
     EXPECT_EQ(xml[0].attrs.at("height"), hs);
     std::istringstream vb(xml[0].attrs.at("viewBox"));
@@ -171,11 +171,11 @@ TEST(Svg, PageSizeCarriesTheUnitAndViewBoxMatches) {
   }
   Drawing bad = sampleDrawing();
   bad.unit = "cubits";
-  EXPECT_THROW(svgString(bad, OutputOptions{}), Error);
+  EXPECT_THROW(svgString(bad, OutputParams{}), Error);
   bad = sampleDrawing();
   bad.width = 0;
   try {
-    svgString(bad, OutputOptions{});
+    svgString(bad, OutputParams{});
     FAIL() << "zero width accepted";
   } catch (const Error& e) {
     EXPECT_EQ(e.kind(), Error::Kind::Usage);
@@ -184,7 +184,7 @@ TEST(Svg, PageSizeCarriesTheUnitAndViewBoxMatches) {
 
 TEST(Svg, TitleAndDescriptionAreEscapedAndRoundTrip) {
   Drawing d = sampleDrawing();
-  const std::vector<Element> xml = parseXml(svgString(d, OutputOptions{}));
+  const std::vector<Element> xml = parseXml(svgString(d, OutputParams{}));
   std::string title, desc;
   for (const Element& e : xml) {
     if (e.name == "title") title = e.text;
@@ -192,13 +192,13 @@ TEST(Svg, TitleAndDescriptionAreEscapedAndRoundTrip) {
   }
   EXPECT_EQ(title, d.title);
   EXPECT_EQ(desc, d.description);
-  const std::string raw = svgString(d, OutputOptions{});
+  const std::string raw = svgString(d, OutputParams{});
   EXPECT_EQ(raw.find("<test>"), std::string::npos);
   EXPECT_NE(raw.find("bunny &lt;test&gt; &amp; &quot;quotes&quot; &apos;apos&apos;"), std::string::npos);
   // Characters XML forbids and invalid UTF-8 do not break the document
   d.title = std::string("ctrl\x01\x1b-bad\xff\xfe-ok\xc3\xa9\ttab");
   const std::string dir = test::tempDir("svg-escape");
-  writeDrawing(d, dir + "/t.svg", OutputOptions{});
+  writeDrawing(d, dir + "/t.svg", OutputParams{});
   EXPECT_EQ(xmllint(dir + "/t.svg"), 0);
   EXPECT_EQ(xmlEscape(d.title), "ctrl-bad\xEF\xBF\xBD\xEF\xBF\xBD-ok\xc3\xa9\ttab");
 }
@@ -217,7 +217,7 @@ TEST(Svg, NumbersHaveFixedPrecisionWithoutNegativeZero) {
   EXPECT_THROW(formatNumber(std::nan(""), 3), Error);
   // Coordinates in the document obey the option
   for (const int precision : {0, 1, 2, 4}) {
-    OutputOptions o;
+    OutputParams o;
     o.precision = precision;
     const std::string svg = svgString(sampleDrawing(), o);
     static const std::regex number(R"(-?\d+(\.(\d+))?)");
@@ -237,12 +237,12 @@ TEST(Svg, NumbersHaveFixedPrecisionWithoutNegativeZero) {
 
 TEST(Svg, ByteIdenticalAcrossRuns) {
   const std::string dir = test::tempDir("svg-repro");
-  writeDrawing(sampleDrawing(), dir + "/a.svg", OutputOptions{});
-  writeDrawing(sampleDrawing(), dir + "/b.svg", OutputOptions{});
+  writeDrawing(sampleDrawing(), dir + "/a.svg", OutputParams{});
+  writeDrawing(sampleDrawing(), dir + "/b.svg", OutputParams{});
   const std::string a = readFile(dir + "/a.svg"), b = readFile(dir + "/b.svg");
   ASSERT_GT(a.size(), 1000u);
   EXPECT_EQ(a, b);
-  EXPECT_EQ(a, svgString(sampleDrawing(), OutputOptions{}));
+  EXPECT_EQ(a, svgString(sampleDrawing(), OutputParams{}));
 }
 
 TEST(Svg, RasterisedByRsvgMatchesOurRasterizer) {
@@ -250,7 +250,7 @@ TEST(Svg, RasterisedByRsvgMatchesOurRasterizer) {
   // places as our own rasteriser proves coordinates, y direction and widths.
   const Drawing d = sampleDrawing();
   const std::string dir = test::tempDir("svg-rsvg");
-  writeDrawing(d, dir + "/d.svg", OutputOptions{});
+  writeDrawing(d, dir + "/d.svg", OutputParams{});
   const std::string png = dir + "/d.png";
   ASSERT_EQ(std::system(("rsvg-convert -d 96 -p 96 -b white -o '" + png + "' '" + dir + "/d.svg'").c_str()), 0);
   const GrayImage theirs = test::readPngGray(png);
@@ -278,7 +278,7 @@ TEST(Svg, UnknownExtensionIsAUsageError) {
   const std::string dir = test::tempDir("svg-ext");
   for (const std::string name : {"/x.jpg", "/x", "/x.svg.bak"}) {
     try {
-      writeDrawing(sampleDrawing(), dir + name, OutputOptions{});
+      writeDrawing(sampleDrawing(), dir + name, OutputParams{});
       FAIL() << name << " accepted";
     } catch (const Error& e) {
       EXPECT_EQ(e.kind(), Error::Kind::Usage) << name;

@@ -58,7 +58,7 @@ struct JobHooks {
 // any work (and a job whose views are all skipped loads nothing). A failure while
 // preparing fails every view with the same error; a failing view does not stop the
 // next one. Never throws hatch::Error.
-std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputOptions& output,
+std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
                                     bool skipExisting, Logger* log = nullptr, const JobHooks& hooks = {});
 
 // The stamp of a view: a hash (hex) of `optionsText` (every option that affects

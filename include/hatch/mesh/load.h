@@ -12,7 +12,7 @@
 // the plane of their Newell normal, ear clipping otherwise (non-convex, or flat
 // corners); winding is kept.
 // Dropped: degenerate triangles (a repeated index, or zero area: |cross| <= 1e-12
-// of the longest edge squared) and, unless LoadOptions says otherwise, duplicates
+// of the longest edge squared) and, unless LoadParams says otherwise, duplicates
 // (the same three indices as an earlier triangle, in any order or winding);
 // unreferenced vertices stay.
 
@@ -32,7 +32,7 @@ struct LoadReport {
   size_t duplicateDropped = 0;  // same three vertices as an earlier triangle (any order/winding)
 };
 
-struct LoadOptions {
+struct LoadParams {
   // Drop faces on the same three vertices as an earlier face (any order or winding).
   // false keeps them, e.g. to study a model's back-to-back twin faces as they are.
   bool dropDuplicates = true;
@@ -43,7 +43,7 @@ struct LoadOptions {
 // coordinates, face index out of range.
 // Formats by extension, case-insensitive: .obj .ply .stl .off. A binary STL is one
 // of exactly 84 + 50 n bytes, whatever its header says.
-TriangleSoup loadMesh(const std::string& path, LoadReport* report = nullptr, const LoadOptions& options = {});
+TriangleSoup loadMesh(const std::string& path, LoadReport* report = nullptr, const LoadParams& options = {});
 
 // One line for the CLI, e.g. "dropped 3 degenerate, 1 duplicate faces";
 // "" when nothing was dropped.

@@ -19,7 +19,7 @@
 
 namespace hatch {
 
-struct OutputOptions {
+struct OutputParams {
   double dpi = 96;        // PNG resolution, pixels per inch
   int precision = 3;      // SVG: decimals of every coordinate (clamped to 0..12)
 };
@@ -28,20 +28,20 @@ enum class OutputFormat { Svg, Pdf, Png };
 // From the extension (case-insensitive); throws Error(Usage) on an unknown one.
 OutputFormat outputFormatFor(const std::string& path);
 
-void writeDrawing(const Drawing& drawing, const std::string& path, const OutputOptions& options);
+void writeDrawing(const Drawing& drawing, const std::string& path, const OutputParams& options);
 // The SVG document: root-level Inkscape layer groups (label "<pen> <name>") carrying
 // fill/stroke attributes, one <path> of straight segments per stroke, numbers with
 // options.precision decimals (trailing zeros trimmed, no "-0", locale-independent),
 // no dates, stable order. Per-point widths are ignored (one pen per layer).
-std::string svgString(const Drawing& drawing, const OutputOptions& options);
+std::string svgString(const Drawing& drawing, const OutputParams& options);
 // The PDF (page in points, 1 pt = 1/72 in) and PNG (white background, pixel size =
 // physical size x options.dpi) file contents, drawn with cairo: round caps and
 // joins; per-point widths drawn segment by segment with each segment's average
 // width (grouped in steps of 1% of the pen width). PDF: one path per layer and
 // width group; PNG/raster: the same, stroked 256 sub-paths at a time (speed). The PDF has no creation date
 // (byte-identical run to run) and carries the title and description as Title and Subject metadata.
-std::string pdfBytes(const Drawing& drawing, const OutputOptions& options);
-std::string pngBytes(const Drawing& drawing, const OutputOptions& options);
+std::string pdfBytes(const Drawing& drawing, const OutputParams& options);
+std::string pngBytes(const Drawing& drawing, const OutputParams& options);
 // Writes `text` to `path` atomically (used for --camera-out too): a temporary
 // ".<name>.tmp-<pid>-<random>" in the same directory, fsync, rename. On failure the
 // temporary is removed, an existing `path` is left untouched, and Error(Output,
