@@ -25,6 +25,8 @@ void equationOfState(FluidState& s, double soundSpeed, double rho0) {
 
 namespace {
 
+namespace pairs = detail::pairs;
+
 constexpr long kBlock = 128;  // particles per call of the pair loops
 // Largest m_j W_ij store kept from the rates pass for XSPH (~365k particles at the default
 // skin): keeping it makes a force pass 15% faster at 100k and 10% at 300k particles, but 5%

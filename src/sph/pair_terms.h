@@ -1,7 +1,7 @@
 #pragma once
 // The SPH pair loops (paper eqs. 3 and 5, and XSPH) in single precision, written once
 // and compiled once per instruction set (pair_terms_generic.cpp, pair_terms_avx2.cpp):
-// everything here lives in namespace hatch::pairs::HATCH_PAIR_ISA, so the copies never
+// everything here lives in namespace hatch::detail::pairs::HATCH_PAIR_ISA, so the copies never
 // meet at link time, and uses only plain arithmetic and compiler builtins (no shared
 // inline code whose out-of-line copy could be taken from the wrong instruction set).
 //
@@ -28,7 +28,7 @@
 
 #include "pair_terms_api.h"
 
-namespace hatch::pairs::HATCH_PAIR_ISA {
+namespace hatch::detail::pairs::HATCH_PAIR_ISA {
 
 namespace {
 
@@ -157,4 +157,4 @@ void xsph(const PairSources& s, int kernel, long begin, long end, double* out) {
 
 const PairLoops loops{rates, xsph};
 
-}  // namespace hatch::pairs::HATCH_PAIR_ISA
+}  // namespace hatch::detail::pairs::HATCH_PAIR_ISA

@@ -3,7 +3,7 @@
 // and numbers only, so that the copies built for different instruction sets share no
 // inline code. The solver picks a copy once (pairLoops()).
 
-namespace hatch::pairs {
+namespace hatch::detail::pairs {
 
 inline constexpr int kM5 = 0, kLiu = 1;  // kernel polynomials (KernelType::M5, KernelType::Liu)
 inline constexpr int kBlockWidth = 8;     // particles per block (NeighbourList's kPairBlock)
@@ -53,4 +53,4 @@ namespace generic { extern const PairLoops loops; }
 namespace avx2 { extern const PairLoops loops; }
 namespace avx512 { extern const PairLoops loops; }
 
-}  // namespace hatch::pairs
+}  // namespace hatch::detail::pairs

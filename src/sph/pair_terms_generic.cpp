@@ -2,7 +2,7 @@
 #define HATCH_PAIR_ISA generic
 #include "pair_terms.h"
 
-namespace hatch::pairs {
+namespace hatch::detail::pairs {
 
 const PairLoops& genericPairLoops() { return generic::loops; }
 
@@ -26,4 +26,4 @@ const PairLoops& pairLoops() {
   return *chosen;
 }
 
-}  // namespace hatch::pairs
+}  // namespace hatch::detail::pairs

@@ -14,7 +14,7 @@
 namespace hatch {
 
 class SurfaceTracker;
-namespace pairs { struct PairLoops; }
+namespace detail::pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
@@ -93,7 +93,7 @@ struct PairWorkspace {  // (huge-page arrays: big_buffer.h)
 // for XSPH (same positions). `loops`: a copy of the pair loops (tests); nullptr for the one fit for this processor.
 void eulerRates(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, const Vec3& gravity, double c,
                 double rho0, std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws,
-                const pairs::PairLoops* loops = nullptr);
+                const detail::pairs::PairLoops* loops = nullptr);
 
 // Explicit Euler for eqs. (3) and (6): rho += dt drho/dt, v += dt a; with forXsph, the XSPH
 // pass's scaled velocities and densities are written on the way (after eulerRates on the
@@ -105,7 +105,7 @@ void eulerUpdate(FluidState& s, double dt, const std::vector<double>& drhoDt, co
 // eulerRates left in `ws` (unchanged since) and the updated velocities and densities;
 // with the kernel values eulerRates kept (ws.weightsReady), else recomputed: the same bits.
 void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0, double eps,
-                    PairWorkspace& ws, const pairs::PairLoops* loops = nullptr);
+                    PairWorkspace& ws, const detail::pairs::PairLoops* loops = nullptr);
 
 // Collision (paper section 4): each particle is put back at its closest point on
 // the triangles, gets that triangle and its normal n_T, and keeps only

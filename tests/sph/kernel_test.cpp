@@ -17,6 +17,7 @@
 #include "support/mesh_suite.h"
 
 using namespace hatch;
+namespace pairs = hatch::detail::pairs;
 
 namespace {
 
