@@ -36,7 +36,7 @@ function(hatch_module name)
   set_target_properties(hatch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-set(HATCH_MODULES core mesh geometry draw view seed sph illustrate output render batch)
+set(HATCH_MODULES core mesh geometry draw plot view seed sph illustrate output render batch)
 foreach(m IN LISTS HATCH_MODULES)
   add_subdirectory(src/${m})
 endforeach()
@@ -48,7 +48,8 @@ add_library(hatch::hatch ALIAS hatch_all)
 
 add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp)
 target_link_libraries(hatch PRIVATE hatch::hatch CLI11::CLI11 hatch_warnings)
-target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}"
+  HATCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 if(HATCH_BUILD_TESTS)
   enable_testing()
@@ -62,3 +63,6 @@ endif()
 add_executable(compare_fields tools/compare_fields.cpp)
 target_include_directories(compare_fields PRIVATE ${PROJECT_SOURCE_DIR}/src)  # geometry/point_cloud.h
 target_link_libraries(compare_fields PRIVATE hatch::hatch nanoflann::nanoflann)
+
+# Plotter profiles (--plotter NAME): P/share/hatch/plotters, found from P/bin/hatch.
+install(DIRECTORY data/plotters DESTINATION share/hatch)

@@ -8,6 +8,7 @@ packages=(
   libopenmesh-dev libeigen3-dev libnanoflann-dev libosd-dev
   libcairo2-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libtomlplusplus-dev
   librsvg2-bin poppler-utils libxml2-utils
 )
 
