@@ -105,13 +105,41 @@ void paintLayer(cairo_t* cr, const Layer& layer, size_t batch) {
   }
 }
 
-// Paints the drawing with `scale` device units per drawing unit.
-void paintDrawing(cairo_t* cr, const Drawing& drawing, double scale, size_t batch) {
+// The pen-up moves of each layer as the plotter makes them: from home (0,0) to
+// each stroke's start in order, and home again; 0.1 mm wide, pink (AxiDraw's own
+// preview colour for pen-up travel, LightPink, darkened to show on white).
+void paintTravel(cairo_t* cr, const Drawing& drawing, size_t batch) {
+  const double mm = 1.0 / (25.4 * inchesPerUnit(drawing.unit));  // drawing units per mm
+  cairo_set_source_rgba(cr, 0.93, 0.35, 0.50, 0.8);
+  cairo_set_line_width(cr, 0.1 * mm);
+  Batcher out{cr, batch};
+  for (const Layer& layer : drawing.layers) {
+    Vec2 pen(0, 0);
+    for (const Stroke& s : layer.strokes) {
+      if (s.points.size() < 2) continue;
+      cairo_move_to(cr, pen.x(), pen.y());
+      cairo_line_to(cr, s.points.front().x(), s.points.front().y());
+      out.added();
+      pen = s.points.back();
+    }
+    cairo_move_to(cr, pen.x(), pen.y());
+    cairo_line_to(cr, 0, 0);
+    out.added();
+  }
+  out.flush();
+}
+
+// Paints the drawing with `scale` device units per drawing unit: each layer in its
+// ink colour, then (previewTravel) the pen-up moves over it.
+void paintDrawing(cairo_t* cr, const Drawing& drawing, double scale, size_t batch, bool previewTravel = false) {
   cairo_scale(cr, scale, scale);
-  cairo_set_source_rgb(cr, 0, 0, 0);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const Layer& layer : drawing.layers) paintLayer(cr, layer, batch);
+  for (const Layer& layer : drawing.layers) {
+    cairo_set_source_rgb(cr, layer.color.x(), layer.color.y(), layer.color.z());
+    paintLayer(cr, layer, batch);
+  }
+  if (previewTravel) paintTravel(cr, drawing, batch);
   checkCairo(cairo_status(cr), "drawing failed");
 }
 
@@ -129,7 +157,7 @@ int pixelCount(double units, double scale, const char* what) {
 
 }  // namespace
 
-std::string pdfBytes(const Drawing& drawing, const OutputParams&) {
+std::string pdfBytes(const Drawing& drawing, const OutputParams& options) {
   detail::checkPage(drawing);
   const double scale = inchesPerUnit(drawing.unit) * 72.0;  // points per drawing unit
   std::string bytes;
@@ -145,7 +173,7 @@ std::string pdfBytes(const Drawing& drawing, const OutputParams&) {
   if (!subject.empty()) cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_SUBJECT, subject.c_str());
   {
     Context cr(cairo_create(surface.get()), cairo_destroy);
-    paintDrawing(cr.get(), drawing, scale, kOnePath);
+    paintDrawing(cr.get(), drawing, scale, kOnePath, options.previewTravel);
     cairo_show_page(cr.get());
   }
   cairo_surface_finish(surface.get());
@@ -167,7 +195,7 @@ std::string pngBytes(const Drawing& drawing, const OutputParams& options) {
     Context cr(cairo_create(surface.get()), cairo_destroy);
     cairo_set_source_rgb(cr.get(), 1, 1, 1);  // paper
     cairo_paint(cr.get());
-    paintDrawing(cr.get(), drawing, scale, kRasterBatch);
+    paintDrawing(cr.get(), drawing, scale, kRasterBatch, options.previewTravel);
   }
   std::string bytes;
   checkCairo(cairo_surface_write_to_png_stream(surface.get(), appendToString, &bytes), "cannot encode the PNG");

@@ -15,8 +15,9 @@ OutputFormat outputFormatFor(const std::string& path) {
   if (ext == ".svg") return OutputFormat::Svg;
   if (ext == ".pdf") return OutputFormat::Pdf;
   if (ext == ".png") return OutputFormat::Png;
+  if (ext == ".hpgl" || ext == ".plt") return OutputFormat::Hpgl;
   const std::string shown = ext.empty() ? "no extension" : "extension '" + ext + "'";
-  throw Error(Error::Kind::Usage, path, "unknown output format (" + shown + "): use .svg, .pdf or .png");
+  throw Error(Error::Kind::Usage, path, "unknown output format (" + shown + "): use .svg, .hpgl, .pdf or .png");
 }
 
 void writeDrawing(const Drawing& drawing, const std::string& path, const OutputParams& options) {
@@ -27,6 +28,7 @@ void writeDrawing(const Drawing& drawing, const std::string& path, const OutputP
       case OutputFormat::Svg: bytes = svgString(drawing, options); break;
       case OutputFormat::Pdf: bytes = pdfBytes(drawing, options); break;
       case OutputFormat::Png: bytes = pngBytes(drawing, options); break;
+      case OutputFormat::Hpgl: bytes = hpglString(drawing); break;
     }
   } catch (const Error& e) {
     if (!e.file().empty()) throw;

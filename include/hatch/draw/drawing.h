@@ -26,6 +26,7 @@ struct Layer {
   int pen = 1;              // leading number of the Inkscape label
   std::string name;         // "outline", "hatch", "cross", "silhouette"
   double width = 0.35;      // pen width, drawing units
+  Vec3 color = Vec3::Zero();  // ink colour, RGB in [0, 1], for the PDF/PNG preview (the SVG stays black)
   std::vector<Stroke> strokes;
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Writers: SVG (our own, plotter-ready), PDF and PNG (cairo), chosen by extension.
+// Writers: SVG (our own, plotter-ready), HPGL, PDF and PNG (cairo), chosen by extension.
 // Every file is written atomically: temporary file in the same folder + rename,
 // so a failed run leaves no file and never truncates an existing one.
 //
@@ -22,9 +22,10 @@ namespace hatch {
 struct OutputParams {
   double dpi = 96;        // PNG resolution, pixels per inch
   int precision = 3;      // SVG: decimals of every coordinate (clamped to 0..12)
+  bool previewTravel = false;  // PDF/PNG: pen-up moves (home, strokes in order, home) drawn thin in pink
 };
 
-enum class OutputFormat { Svg, Pdf, Png };
+enum class OutputFormat { Svg, Pdf, Png, Hpgl };
 // From the extension (case-insensitive); throws Error(Usage) on an unknown one.
 OutputFormat outputFormatFor(const std::string& path);
 
@@ -34,6 +35,11 @@ void writeDrawing(const Drawing& drawing, const std::string& path, const OutputP
 // options.precision decimals (trailing zeros trimmed, no "-0", locale-independent),
 // no dates, stable order. Per-point widths are ignored (one pen per layer).
 std::string svgString(const Drawing& drawing, const OutputParams& options);
+// HPGL (.hpgl, .plt) for an HP 7475A-style plotter: IN, SP<pen> per layer, PU/PD per
+// stroke in plotter units of 0.025 mm with the origin at the page's lower-left
+// corner and Y up (src/output/hpgl_writer.cpp has the mapping). Needs a page in
+// physical units (mm or in; px is taken at 96 per inch).
+std::string hpglString(const Drawing& drawing);
 // The PDF (page in points, 1 pt = 1/72 in) and PNG (white background, pixel size =
 // physical size x options.dpi) file contents, drawn with cairo: round caps and
 // joins; per-point widths drawn segment by segment with each segment's average
