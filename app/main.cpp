@@ -29,6 +29,17 @@ class StderrLogger : public hatch::Logger {
   bool verbose_;
 };
 
+// Where --plotter NAME is looked up: the installed share directory next to the
+// binary (P/bin/hatch -> P/share/hatch/plotters), then the source tree's data/plotters.
+std::vector<std::string> plotterDirs() {
+  std::vector<std::string> dirs;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "hatch" / "plotters").string());
+  dirs.push_back(std::string(HATCH_SOURCE_DATA_DIR) + "/plotters");
+  return dirs;
+}
+
 std::string commandLine(int argc, char** argv) {
   std::string line = "hatch";
   for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
@@ -55,11 +66,13 @@ int main(int argc, char** argv) {
   }
   StderrLogger log(opt.verbose);
   try {
+    opt.plotterDirs = plotterDirs();
     hatch::RenderParams params = toRenderParams(opt);
     params.title = std::filesystem::path(opt.model).filename().string();
     params.description = commandLine(argc, argv);
     hatch::OutputParams out;
     out.dpi = opt.dpi;
+    out.previewTravel = opt.previewTravel;
     hatch::ViewJob view;
     view.azimuthDeg = params.camera.azimuthDeg;
     view.elevationDeg = params.camera.elevationDeg;

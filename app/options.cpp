@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hatch/core/error.h"
+#include "hatch/plot/split_ink.h"
 
 namespace {
 
@@ -164,11 +165,46 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
       ->capture_default_str();
 }
 
+void definePlotterOptions(CLI::App& app, CliOptions& o) {
+  app.add_option("--plotter", o.plotter, "Plotter profile: a name (axidraw-v3, axidraw-a3, grbl) or a TOML file; "
+                 "--stats then estimates the plot time (default axidraw-v3)");
+  app.add_option("--paper", o.paper, "Page in mm: a4, a3, letter or WxHmm, optionally ,landscape; must fit the "
+                 "plotter's envelope")->excludes(app.get_option("--size"));
+  app.add_option("--split-ink", o.splitInk, "Cut each pen's layer into consecutive parts drawing at most this much "
+                 "ink (50m, 10m, 500mm)");
+  app.add_flag("--preview-travel", o.previewTravel, "PDF/PNG: draw the pen-up moves, thin and pink, over the strokes");
+}
+
+// The plotter profile: the one named, or axidraw-v3 when --stats or --paper needs one.
+std::optional<hatch::PlotterProfile> plotterFor(const CliOptions& o) {
+  if (o.plotter.empty() && !o.stats && o.paper.empty()) return std::nullopt;
+  return hatch::loadPlotterProfile(o.plotter.empty() ? "axidraw-v3" : o.plotter, o.plotterDirs);
+}
+
+hatch::PageParams pageFor(const CliOptions& o, const std::optional<hatch::PlotterProfile>& plotter) {
+  if (o.paper.empty()) return parseSize(o.size);
+  const hatch::PaperSize paper = hatch::parsePaper(o.paper);
+  if (!hatch::paperFits(paper, *plotter)) {
+    std::ostringstream why;
+    why << "--paper " << o.paper << " (" << paper.width << " x " << paper.height << " mm) does not fit the "
+        << plotter->name << " envelope (" << plotter->envelopeWidth << " x " << plotter->envelopeHeight << " mm)";
+    if (hatch::paperFits({paper.height, paper.width, ""}, *plotter))
+      why << ": use --paper " << o.paper.substr(0, o.paper.find(','))
+          << (paper.width < paper.height ? ",landscape" : ",portrait");
+    hatch::usageError(why.str());
+  }
+  hatch::PageParams page;
+  page.width = paper.width;
+  page.height = paper.height;
+  page.unit = "mm";
+  return page;
+}
+
 }  // namespace
 
 void defineOptions(CLI::App& app, CliOptions& o) {
   app.add_option("model", o.model, "Input model: OBJ, PLY, STL or OFF")->required();
-  app.add_option("-o,--output", o.output, "Output drawing: .svg, .pdf or .png")->required();
+  app.add_option("-o,--output", o.output, "Output drawing: .svg, .hpgl (or .plt), .pdf or .png")->required();
   app.add_flag("--stats", o.stats, "Print one JSON object of statistics on stdout after the run");
   app.add_flag("-v,--verbose", o.verbose, "Progress on stderr");
   app.set_version_flag("--version", std::string("hatch ") + HATCH_VERSION);
@@ -176,6 +212,7 @@ void defineOptions(CLI::App& app, CliOptions& o) {
   defineSolverOptions(app, o);
   defineIllustrationOptions(app, o);
   defineBatchOptions(app, o.batch);
+  definePlotterOptions(app, o);
 }
 
 hatch::RenderParams toRenderParams(const CliOptions& o) {
@@ -187,7 +224,9 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   if (!o.eye.empty()) p.camera.eye = parseVec3(o.eye, "--eye");
   if (!o.target.empty()) p.camera.target = parseVec3(o.target, "--target");
   if (p.camera.target && !p.camera.eye) hatch::usageError("--target needs --eye");
-  p.page = parseSize(o.size);
+  p.plotter = plotterFor(o);
+  p.page = pageFor(o, p.plotter);
+  if (!o.splitInk.empty()) p.splitInkMm = hatch::parseInkLength(o.splitInk);
   if (!o.light.empty()) {
     p.illustration.light = parseVec3(o.light, "--light");
     if (p.illustration.light->norm() == 0) hatch::usageError("--light: the direction must not be zero");

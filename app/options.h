@@ -4,6 +4,7 @@
 // enumerated ones are kept as text and translated by toRenderParams().
 
 #include <string>
+#include <vector>
 
 #include "batch_options.h"
 #include "hatch/render.h"
@@ -15,12 +16,14 @@ class App;
 struct CliOptions {
   hatch::RenderParams params;
   std::string model, output, cameraOut;
-  bool stats = false, verbose = false;
+  bool stats = false, verbose = false, previewTravel = false;
   double dpi = 96;
   std::string view = "30,20", up = "y", eye, target, size = "800,800px", light;
   std::string seeding = "uniform", kernel = "m5", field = "sph", style = "lines", normals = "triangle";
   std::string layers = "outline,hatch,cross,silhouette";
   BatchCli batch;
+  std::string plotter, paper, splitInk;      // empty: not given
+  std::vector<std::string> plotterDirs;      // where a --plotter NAME is looked up, in order
 };
 
 // Declares every option with its default and unit on `app`, bound to `opt`.

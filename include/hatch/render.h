@@ -8,6 +8,7 @@
 // The library never prints or exits; it throws hatch::Error and logs through Logger.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "hatch/draw/paths.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/illustrate.h"
+#include "hatch/plot/plotter.h"
 #include "hatch/seed/seed.h"
 #include "hatch/sph/solver.h"
 #include "hatch/view/camera.h"
@@ -41,6 +43,8 @@ struct RenderParams {
   std::vector<LayerRole> layers = {LayerRole::Outline, LayerRole::Hatch, LayerRole::Cross, LayerRole::Silhouette};
   int threads = 0;                   // 0: all cores; the output never depends on it
   int frames = 0;                    // > 0: call onFrame after every `frames` solver steps
+  std::optional<PlotterProfile> plotter;  // set: --stats gets the "plot" estimate (plot/plot_time.h)
+  double splitInkMm = 0;             // > 0: each layer cut into parts of at most this much ink, mm
   std::string title;                 // written into the drawing (model name)
   std::string description;           // written into the drawing (command line)
 };

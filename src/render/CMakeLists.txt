@@ -1,3 +1,3 @@
 hatch_module(render SOURCES render.cpp
   DEPS hatch_core hatch_mesh hatch_geometry hatch_draw hatch_view hatch_seed hatch_sph hatch_illustrate hatch_output
-       OpenMP::OpenMP_CXX)
+       hatch_plot OpenMP::OpenMP_CXX)

@@ -15,6 +15,8 @@
 #include "hatch/core/error.h"
 #include "hatch/mesh/load.h"
 #include "hatch/mesh/weld.h"
+#include "hatch/plot/plot_time.h"
+#include "hatch/plot/split_ink.h"
 #include "hatch/view/depth_buffer.h"
 
 namespace hatch {
@@ -56,6 +58,7 @@ void validate(const RenderParams& p) {
   if (p.seed.particles < 1) usageError("--particles must be >= 1");
   if (p.sph.steps < 0) usageError("--steps must be >= 0");
   if (p.minStroke < 0) usageError("--min-stroke must be >= 0");
+  if (!(p.splitInkMm >= 0 && std::isfinite(p.splitInkMm))) usageError("--split-ink must be positive");
   validateIllustrationParams(illustrationParams(p));
 }
 
@@ -123,6 +126,31 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
     (*stats)["illustration"] = ill.stats;
   }
   return drawing;
+}
+
+Json plotJson(const PlotTime& t) {
+  Json j = Json::object();
+  j["seconds"] = t.seconds;
+  j["drawn_mm"] = t.drawnMm;
+  j["travel_mm"] = t.travelMm;
+  j["lifts"] = t.lifts;
+  return j;
+}
+
+// The ordered drawing as the plotter takes it: cut by the ink budget, then the
+// plot time of each layer (plotted from home and back) and of all of them.
+void planPlot(const RenderParams& p, Drawing& drawing, Json& stats) {
+  if (p.splitInkMm > 0) splitInk(drawing, p.splitInkMm * unitsPerMm(p.page));
+  if (!p.plotter) return;
+  Json& layers = stats["layers"];
+  PlotTime total;
+  for (const Layer& layer : drawing.layers) {
+    const PlotTime t = estimatePlot(layer, 1.0 / unitsPerMm(p.page), *p.plotter);
+    layers[layer.name]["plot"] = plotJson(t);
+    total += t;
+  }
+  stats["total"]["plot"] = plotJson(total);
+  stats["plotter"] = p.plotter->name;
 }
 
 Illustration illustrateScene(const RenderParams& p, const Scene& scene, const ParticleSet& particles) {
@@ -234,6 +262,7 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
 
   // Order paths, assemble the drawing
   result.drawing = assemble(params, scene, std::move(ill), &stats);
+  planPlot(params, result.drawing, stats);
   result.camera = camera;
   timer.lap("paths");
   stats["seconds"] = timer.seconds();
