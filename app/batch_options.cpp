@@ -22,7 +22,8 @@ std::vector<std::string> splitList(const std::string& text, char sep) {
 
 void defineBatchOptions(CLI::App& app, BatchCli& o) {
   app.add_option("--format", o.formats,
-                 "Formats to write from one drawing, comma-separated: svg, pdf, png (default: the extension of -o)");
+                 "Formats to write from one drawing, comma-separated: svg, hpgl, pdf, png "
+                 "(default: the extension of -o)");
 }
 
 std::vector<std::string> outputPaths(const std::string& output, const std::string& formats) {
@@ -30,11 +31,11 @@ std::vector<std::string> outputPaths(const std::string& output, const std::strin
   std::filesystem::path base(output);
   std::string ext = base.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (ext == ".svg" || ext == ".pdf" || ext == ".png") base.replace_extension();
+  if (ext == ".svg" || ext == ".hpgl" || ext == ".pdf" || ext == ".png") base.replace_extension();
   std::vector<std::string> paths;
   for (const std::string& format : splitList(formats, ',')) {
-    if (format != "svg" && format != "pdf" && format != "png")
-      hatch::usageError("--format: unknown format '" + format + "' (use svg, pdf, png)");
+    if (format != "svg" && format != "hpgl" && format != "pdf" && format != "png")
+      hatch::usageError("--format: unknown format '" + format + "' (use svg, hpgl, pdf, png)");
     std::string path = base.string() + "." + format;
     if (std::find(paths.begin(), paths.end(), path) != paths.end())
       hatch::usageError("--format: '" + format + "' given twice");
