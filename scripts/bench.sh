@@ -2,8 +2,20 @@
 # Builds hatch_bench (Release) and runs it, printing a table of medians.
 #   scripts/bench.sh [build-dir] [extra benchmark args, e.g. --benchmark_filter=solve]
 # Environment: REPS (default 5) repetitions per benchmark; THREADS (default: all cores).
+#   scripts/bench.sh pipeline [build-dir] [scripts/bench_pipeline.py args, e.g. --rows cow --bin OLD/hatch]
+# builds hatch and times the whole command over a size ladder (models subdivided into
+# build-dir/ladder), one thread and two, medians of REPS (default 3).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+if [ "${1:-}" = pipeline ]; then
+  shift
+  build="${1:-$root/build-bench}"
+  shift || true
+  cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake --build "$build" --target hatch -j"$(nproc)" >/dev/null
+  exec python3 "$root/scripts/bench_pipeline.py" --bin "$build/hatch" --ladder "$build/ladder" \
+    --reps "${REPS:-3}" "$@"
+fi
 build="${1:-$root/build-bench}"
 shift || true
 reps="${REPS:-5}"
