@@ -15,7 +15,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 # Dependencies: Debian packages only (../shared/DEPENDENCIES.md for the pitfalls).
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nanoflann 1.4 REQUIRED CONFIG)
-find_package(OpenMesh REQUIRED CONFIG)        # no version file ships
+find_package(FastFloat REQUIRED CONFIG)       # the mesh scanners' number parsing
 find_package(OpenSubdiv REQUIRED MODULE)      # our cmake/FindOpenSubdiv.cmake, never the broken config
 find_package(OpenMP REQUIRED)
 find_package(CLI11 2.1 REQUIRED CONFIG)

@@ -5,8 +5,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libopenmesh-dev libeigen3-dev libnanoflann-dev libosd-dev
-  libcairo2-dev libcli11-dev
+  libeigen3-dev libnanoflann-dev libosd-dev
+  libcairo2-dev libcli11-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   librsvg2-bin poppler-utils libxml2-utils
 )

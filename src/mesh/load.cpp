@@ -1,17 +1,20 @@
-// loadMesh: read the file, validate it (scan_*.cpp), read it with OpenMesh
-// (openmesh_import.cpp), then triangulate polygons and drop degenerate and
-// duplicate triangles.
+// loadMesh: map the file, scan it (scan_*.cpp: validation and parsing in one
+// pass), then triangulate polygons and drop degenerate and duplicate triangles.
 
 #include "hatch/mesh/load.h"
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <unordered_set>
 
 #include "hatch/core/error.h"
+#include "hash.h"
 #include "scan.h"
 
 namespace hatch {
@@ -41,15 +44,41 @@ void requireRegularFile(const std::string& path) {
   if (!fs::is_regular_file(st)) failInput(path, "not a regular file");
 }
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) failInput(path, std::string("cannot be read (") + std::strerror(errno) + ")");
-  std::string bytes;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) bytes.append(buffer, static_cast<size_t>(in.gcount()));
-  if (in.bad()) failInput(path, std::string("read error (") + std::strerror(errno) + ")");
-  return bytes;
-}
+// A file's bytes, memory-mapped read-only (pages read ahead: the scanners read every
+// byte once, in order).
+class MappedFile {
+ public:
+  explicit MappedFile(const std::string& path) {
+    auto fail = [&](const char* what) { failInput(path, std::string(what) + " (" + std::strerror(errno) + ")"); };
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) fail("cannot be read");
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) {
+      ::close(fd);
+      fail("cannot be read");
+    }
+    size_ = static_cast<size_t>(st.st_size);
+    if (size_ > 0) {
+      void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (p == MAP_FAILED) {
+        ::close(fd);
+        fail("read error");
+      }
+      data_ = static_cast<const char*>(p);
+    }
+    ::close(fd);
+  }
+  ~MappedFile() {
+    if (data_) ::munmap(const_cast<char*>(data_), size_);
+  }
+  MappedFile(const MappedFile&) = delete;
+  MappedFile& operator=(const MappedFile&) = delete;
+  std::string_view bytes() const { return {data_, size_}; }
+
+ private:
+  const char* data_ = nullptr;
+  size_t size_ = 0;
+};
 
 detail::Scan scan(const std::string& path, MeshFormat format, std::string_view bytes) {
   if (bytes.empty()) failInput(path, "empty file");
@@ -62,30 +91,6 @@ detail::Scan scan(const std::string& path, MeshFormat format, std::string_view b
   return {};
 }
 
-// Checks OpenMesh's result against the validation pass and returns the positions
-// to use: the scan's exact doubles where it has them, else OpenMesh's.
-std::vector<Vec3> reconcile(const std::string& path, const detail::Scan& scan, detail::RawMesh& raw) {
-  auto disagree = [&](const std::string& what) {
-    failInput(path, "OpenMesh's reader and the validation pass disagree: " + what);
-  };
-  if (raw.faces.size() > scan.faces)
-    disagree(std::to_string(raw.faces.size()) + " faces read, " + std::to_string(scan.faces) + " in the file");
-  for (const auto& face : raw.faces)
-    for (int v : face)
-      if (v < 0 || static_cast<size_t>(v) >= raw.positions.size())
-        disagree("face index " + std::to_string(v) + " out of range");
-  if (scan.positions.empty()) return std::move(raw.positions);  // STL: OpenMesh's (float) positions
-  if (raw.positions.size() != scan.positions.size())
-    disagree(std::to_string(raw.positions.size()) + " vertices read, " + std::to_string(scan.positions.size()) +
-             " in the file");
-  for (size_t i = 0; i < raw.positions.size(); ++i) {
-    const double tol = 1e-6 * std::max(1.0, scan.positions[i].cwiseAbs().maxCoeff());
-    if ((raw.positions[i] - scan.positions[i]).cwiseAbs().maxCoeff() > tol)
-      disagree("vertex " + std::to_string(i) + " differs");
-  }
-  return scan.positions;
-}
-
 // Zero area: |cross| below 1e-12 of the longest edge squared (also catches
 // coincident positions under distinct indices).
 bool zeroArea(const std::vector<Vec3>& p, const Tri& t) {
@@ -94,38 +99,65 @@ bool zeroArea(const std::vector<Vec3>& p, const Tri& t) {
   return e0.cross(e1).norm() <= 1e-12 * longest || longest == 0.0;
 }
 
-struct TriHash {
-  size_t operator()(const Tri& t) const {
-    size_t h = 1469598103934665603ull;
-    for (int v : t) h = (h ^ static_cast<size_t>(static_cast<unsigned>(v))) * 1099511628211ull;
-    return h;
+// The triangles kept so far, by their sorted indices: an open-addressing table of
+// positions in `kept`, so that a repeat of an earlier triangle (any order or winding)
+// is found in constant time.
+class TriangleSet {
+ public:
+  explicit TriangleSet(size_t capacity) : table_(detail::tableSize(capacity), -1) {}
+  // Inserts `key` (sorted), the triangle at kept.size(); false if an equal one is there.
+  bool insert(const Tri& key, const std::vector<Tri>& sortedKept) {
+    const std::uint64_t h = detail::hash3(static_cast<std::uint32_t>(key[0]), static_cast<std::uint32_t>(key[1]),
+                                          static_cast<std::uint32_t>(key[2]));
+    for (size_t slot = h & (table_.size() - 1);; slot = (slot + 1) & (table_.size() - 1)) {
+      int& v = table_[slot];
+      if (v < 0) {
+        v = static_cast<int>(sortedKept.size());
+        return true;
+      }
+      if (sortedKept[v] == key) return false;
+    }
   }
+
+ private:
+  std::vector<int> table_;
 };
 
-// Triangulates `faces` and keeps each triangle that is not degenerate and (with
-// `dropDuplicates`) not a repeat of an earlier one (same three indices, any order).
-std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<std::vector<int>>& faces,
-                                bool dropDuplicates, LoadReport& r) {
-  std::vector<Tri> out, tris;
-  out.reserve(faces.size());
-  std::unordered_set<Tri, TriHash> seen;
-  for (const auto& face : faces) {
+// Triangulates the scan's faces and keeps each triangle that is not degenerate and
+// (with `dropDuplicates`) not a repeat of an earlier one (same three indices, any order).
+std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, LoadReport& r) {
+  const std::vector<Vec3>& p = scan.positions;
+  std::vector<Tri> out, tris, sortedKept;
+  out.reserve(scan.faces);
+  if (dropDuplicates) sortedKept.reserve(scan.faces);
+  TriangleSet seen(dropDuplicates ? scan.faces : 0);
+  for (size_t f = 0; f < scan.faces; ++f) {
+    const std::span<const int> face = scan.face(f);
     tris.clear();
-    if (!detail::triangulatePolygon(p, face, tris)) {
+    if (face.size() == 3) {  // a triangle as it is; a repeated index makes it degenerate
+      if (face[0] != face[1] && face[1] != face[2] && face[0] != face[2]) tris.push_back({face[0], face[1], face[2]});
+    } else if (detail::triangulatePolygon(p, face, tris)) {
+      if (face.size() > 3) ++r.polygonsTriangulated;
+    }
+    if (tris.empty()) {
       ++r.degenerateDropped;
       continue;
     }
-    if (face.size() > 3) ++r.polygonsTriangulated;
     for (const Tri& t : tris) {
       if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || zeroArea(p, t)) {
         ++r.degenerateDropped;
         continue;
       }
       Tri key = t;
-      std::sort(key.begin(), key.end());
-      if (dropDuplicates && !seen.insert(key).second) {
-        ++r.duplicateDropped;
-        continue;
+      if (key[0] > key[1]) std::swap(key[0], key[1]);
+      if (key[1] > key[2]) std::swap(key[1], key[2]);
+      if (key[0] > key[1]) std::swap(key[0], key[1]);
+      if (dropDuplicates) {
+        if (!seen.insert(key, sortedKept)) {
+          ++r.duplicateDropped;
+          continue;
+        }
+        sortedKept.push_back(key);
       }
       out.push_back(t);
     }
@@ -138,18 +170,18 @@ std::vector<Tri> buildTriangles(const std::vector<Vec3>& p, const std::vector<st
 TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadParams& options) {
   requireRegularFile(path);
   const MeshFormat format = formatOf(path);
-  const std::string bytes = readFile(path);
-  const detail::Scan info = scan(path, format, bytes);
+  detail::Scan info;
+  {
+    const MappedFile file(path);
+    info = scan(path, format, file.bytes());
+  }
   if (info.faces == 0) failInput(path, "no faces");
-  detail::RawMesh raw =
-      detail::readWithOpenMesh(path, info.normalized.empty() ? bytes : info.normalized, format, info.binary);
-  TriangleSoup soup;
-  soup.positions = reconcile(path, info, raw);
   LoadReport r;
-  r.verticesRead = soup.positions.size();
+  r.verticesRead = info.positions.size();
   r.facesRead = info.faces;
-  r.degenerateDropped = info.faces - raw.faces.size();  // faces OpenMesh's reader skipped (repeated index)
-  soup.triangles = buildTriangles(soup.positions, raw.faces, options.dropDuplicates, r);
+  TriangleSoup soup;
+  soup.triangles = buildTriangles(info, options.dropDuplicates, r);
+  soup.positions = std::move(info.positions);
   if (soup.triangles.empty())
     failInput(path, "no faces (all " + std::to_string(info.faces) + " faces are degenerate or duplicates)");
   if (report) *report = r;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -149,26 +150,20 @@ PlyHeader parsePlyHeader(const std::string& path, std::string_view bytes) {
   return h;
 }
 
-// Appends `value` as a native-order int32 (values are range-checked indices and list lengths).
-void appendInt32(std::string& out, double value) {
-  const std::int32_t v = static_cast<std::int32_t>(value);
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
 std::string recordName(const PlyElement& e, unsigned long long i) { return e.name + " " + std::to_string(i); }
 
 // ASCII body: one record per line, the exact number of values.
-void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan,
-                   std::string& faces) {
+void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan) {
   LineReader reader(bytes.substr(h.bodyOffset));
   std::string_view line;
   const unsigned long long nv = h.elements[h.vertexElement].count;
+  std::vector<std::string_view> t;
   for (size_t e = 0; e < h.elements.size(); ++e) {
     const PlyElement& el = h.elements[e];
     const bool isVertex = static_cast<int>(e) == h.vertexElement, isFace = static_cast<int>(e) == h.faceElement;
     for (unsigned long long i = 0; i < el.count; ++i) {
-      std::vector<std::string_view> t;
-      while (t.empty() && reader.next(line)) t = splitTokens(line);
+      t.clear();
+      while (t.empty() && reader.next(line)) splitTokens(line, t);
       const long ln = h.bodyLine + reader.lineNumber();
       if (t.empty())
         failInput(path,
@@ -183,7 +178,7 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
         if (prop.isList && (k >= t.size() || !parseInt(t[k++], n) || n < 0 || n > static_cast<long long>(t.size() - k)))
           failInput(path, recordName(el, i) + ": bad list length for '" + prop.name + "'", ln);
         const bool isIndices = isFace && static_cast<int>(q) == h.indices;
-        if (isIndices) appendInt32(faces, n);
+        if (isIndices) scan.beginFace();
         for (long long c = 0; c < n; ++c, ++k) {
           double value;
           if (k >= t.size()) failInput(path, recordName(el, i) + ": too few values", ln);
@@ -196,7 +191,7 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
           if (isIndices && (value < 0 || value >= static_cast<double>(nv) || value != std::floor(value)))
             failInput(path, "face " + std::to_string(i) + ": vertex index " + std::string(t[k]) + " out of range (" +
                                 std::to_string(nv) + " vertices)", ln);
-          if (isIndices) appendInt32(faces, value);
+          if (isIndices) scan.corners.push_back(static_cast<int>(value));
         }
       }
       if (k != t.size())
@@ -236,8 +231,7 @@ void truncated(const std::string& path, std::string_view bytes, const PlyElement
                       std::to_string(el.count) + ")", 0, static_cast<std::int64_t>(bytes.size()));
 }
 
-void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan,
-                    std::string& faces) {
+void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHeader& h, Scan& scan) {
   const bool big = h.format == PlyFormat::BinaryBE;
   const double nv = static_cast<double>(h.elements[h.vertexElement].count);
   size_t pos = h.bodyOffset;
@@ -259,13 +253,14 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
         const size_t size = typeSize(prop.type);
         if (static_cast<double>(bytes.size() - pos) < n * static_cast<double>(size)) truncated(path, bytes, el, i);
         const bool isIndices = isFace && static_cast<int>(q) == h.indices;
-        if (isIndices) appendInt32(faces, n);
+        if (isIndices) scan.beginFace();
         for (size_t c = 0; c < static_cast<size_t>(n); ++c, pos += size) {
           if (!isVertex && !isIndices) continue;
           const double value = readBinary(bytes, pos, prop.type, big);
           for (int a = 0; a < 3 && isVertex && !prop.isList; ++a)
             if (h.xyz[a] == static_cast<int>(q)) {
-              checkCoordinate(path, value, std::to_string(value), i, 0, static_cast<std::int64_t>(pos));
+              if (!std::isfinite(value) || std::abs(value) > FLT_MAX)  // the token only for the message
+                checkCoordinate(path, value, std::to_string(value), i, 0, static_cast<std::int64_t>(pos));
               p[a] = value;
             }
           if (isIndices && (value < 0 || value >= nv || value != std::floor(value)))
@@ -273,33 +268,12 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
                       "face " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(value)) +
                           " out of range (" + std::to_string(h.elements[h.vertexElement].count) + " vertices)",
                       0, static_cast<std::int64_t>(pos));
-          if (isIndices) appendInt32(faces, value);
+          if (isIndices) scan.corners.push_back(static_cast<int>(value));
         }
       }
       if (isVertex) scan.positions.push_back(p);
     }
   }
-}
-
-// OpenMesh 9's PLY reader misreads valid files (measured): face properties before
-// the index list, faces before vertices, list properties on vertices, uint index
-// lists, other elements. It reads this canonical binary copy instead, in the
-// machine's byte order: float x y z per vertex, then int k, k int indices per face,
-// in the file's order. (The coordinates are only cross-checked; the loader keeps
-// the scan's doubles.)
-std::string normalizedPly(const std::vector<Vec3>& positions, size_t faceCount, const std::string& faces) {
-  std::string out = std::string("ply\nformat ") +
-                    (std::endian::native == std::endian::big ? "binary_big_endian" : "binary_little_endian") +
-                    " 1.0\nelement vertex " + std::to_string(positions.size()) +
-                    "\nproperty float x\nproperty float y\nproperty float z\nelement face " +
-                    std::to_string(faceCount) + "\nproperty list int int vertex_indices\nend_header\n";
-  out.reserve(out.size() + 12 * positions.size() + faces.size());
-  for (const Vec3& p : positions)
-    for (int k = 0; k < 3; ++k) {
-      const float f = static_cast<float>(p[k]);
-      out.append(reinterpret_cast<const char*>(&f), sizeof f);
-    }
-  return out + faces;
 }
 
 }  // namespace
@@ -309,30 +283,30 @@ Scan scanPly(const std::string& path, std::string_view bytes) {
   Scan scan;
   scan.vertices = h.elements[h.vertexElement].count;
   scan.faces = h.elements[h.faceElement].count;
-  scan.binary = h.format != PlyFormat::Ascii;
+  const bool binary = h.format != PlyFormat::Ascii;
   // Every property takes at least its size (binary) or one character (ASCII): a count
   // beyond that is a truncated file, found before anything is allocated.
   unsigned long long minBytes = 0;
   for (const PlyElement& el : h.elements) {
     unsigned long long record = 0;
-    for (const PlyProperty& p : el.properties) record += scan.binary ? typeSize(p.isList ? p.countType : p.type) : 1;
+    for (const PlyProperty& p : el.properties) record += binary ? typeSize(p.isList ? p.countType : p.type) : 1;
     minBytes += std::min<unsigned long long>(el.count, bytes.size()) * record;
   }
   const size_t body = bytes.size() - h.bodyOffset;
   if (minBytes > body) {
-    failInput(path, std::string(scan.binary ? "truncated binary PLY" : "truncated PLY") + ": the header declares " +
+    failInput(path, std::string(binary ? "truncated binary PLY" : "truncated PLY") + ": the header declares " +
                         std::to_string(scan.vertices) + " vertices and " + std::to_string(scan.faces) +
                         " faces, more than the file holds", 0, static_cast<std::int64_t>(bytes.size()));
   }
   scan.positions.reserve(scan.vertices);
-  std::string faces;
-  if (scan.binary) {
-    scanBinaryBody(path, bytes, h, scan, faces);
+  scan.faceStart.reserve(scan.faces + 1);
+  if (binary) {
+    scanBinaryBody(path, bytes, h, scan);
   } else {
     requireText(path, bytes, "PLY");
-    scanAsciiBody(path, bytes, h, scan, faces);
+    scanAsciiBody(path, bytes, h, scan);
   }
-  scan.normalized = normalizedPly(scan.positions, scan.faces, faces);
+  scan.endFaces();
   return scan;
 }
 

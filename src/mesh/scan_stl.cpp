@@ -1,13 +1,18 @@
-// Validation pass over STL (see scan.h). Binary or ASCII is decided by size, as
-// OpenMesh does for files: a file of exactly 84 + 50 n bytes, n read at byte 80,
-// is binary even when its header starts with "solid".
+// STL scanner (see scan.h). Binary or ASCII is decided by size: a file of exactly
+// 84 + 50 n bytes, n read at byte 80, is binary even when its header starts with
+// "solid". Corners at exactly equal float positions (+0 and -0 alike) share one
+// vertex, numbered in order of first appearance.
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstring>
 
+#include <fast_float/fast_float.h>
+
 #include "hatch/core/error.h"
+#include "hash.h"
 #include "scan.h"
 
 namespace hatch::detail {
@@ -42,11 +47,62 @@ float readF32(std::string_view bytes, size_t pos) {
   return f;
 }
 
+// Shares exactly equal corners: an open-addressing table of vertex numbers keyed by
+// the three floats' bits (-0 taken as +0).
+class CornerWeld {
+ public:
+  explicit CornerWeld(size_t corners) : table_(tableSize(corners), -1) { keys_.reserve(corners / 4); }
+  int add(const float xyz[3]) {
+    Key k;
+    for (int a = 0; a < 3; ++a) {
+      const float v = xyz[a] == 0.0f ? 0.0f : xyz[a];
+      std::uint32_t bits;
+      std::memcpy(&bits, &v, 4);
+      k[a] = bits;
+    }
+    for (size_t slot = hash3(k[0], k[1], k[2]) & (table_.size() - 1);; slot = (slot + 1) & (table_.size() - 1)) {
+      int& v = table_[slot];
+      if (v < 0) {
+        v = static_cast<int>(keys_.size());
+        keys_.push_back(k);
+        return v;
+      }
+      if (keys_[v] == k) return v;
+    }
+  }
+  std::vector<Vec3> positions() const {
+    std::vector<Vec3> out(keys_.size());
+    for (size_t i = 0; i < keys_.size(); ++i)
+      for (int a = 0; a < 3; ++a) {
+        float f;
+        const std::uint32_t bits = static_cast<std::uint32_t>(keys_[i][a]);
+        std::memcpy(&f, &bits, 4);
+        out[i][a] = f;
+      }
+    return out;
+  }
+
+ private:
+  using Key = std::array<std::uint64_t, 3>;  // zero-extended float bits
+  std::vector<int> table_;
+  std::vector<Key> keys_;
+};
+
+// Every facet a triangle of three welded corners.
+void weldFacets(Scan& scan, const std::vector<float>& corners) {
+  CornerWeld weld(corners.size() / 3);
+  scan.corners.resize(corners.size() / 3);
+  scan.faceStart.resize(scan.faces + 1);
+  for (size_t c = 0; c < scan.corners.size(); ++c) scan.corners[c] = weld.add(&corners[3 * c]);
+  for (size_t f = 0; f <= scan.faces; ++f) scan.faceStart[f] = 3 * f;
+  scan.positions = weld.positions();
+  scan.vertices = scan.positions.size();
+}
+
 Scan scanBinaryStl(const std::string& path, std::string_view bytes, size_t n) {
   Scan scan;
-  scan.binary = true;
   scan.faces = n;
-  scan.vertices = 3 * n;
+  std::vector<float> corners(9 * n);
   for (size_t t = 0; t < n; ++t) {
     const size_t base = kStlHeader + t * kStlFacet + 12;  // after the normal
     for (size_t c = 0; c < 9; ++c) {
@@ -55,8 +111,10 @@ Scan scanBinaryStl(const std::string& path, std::string_view bytes, size_t n) {
         failInput(path,
                   "triangle " + std::to_string(t) + " has " + (std::isnan(v) ? "a NaN" : "an infinite") + " coordinate",
                   0, static_cast<std::int64_t>(base + 4 * c));
+      corners[9 * t + c] = v;
     }
   }
+  weldFacets(scan, corners);
   return scan;
 }
 
@@ -64,7 +122,7 @@ Scan scanBinaryStl(const std::string& path, std::string_view bytes, size_t n) {
 bool nextStlLine(LineReader& reader, std::vector<std::string_view>& tokens, bool skipEmpty) {
   std::string_view line;
   while (reader.next(line)) {
-    tokens = splitTokens(line);
+    splitTokens(line, tokens);
     if (!tokens.empty() || !skipEmpty) return true;
   }
   return false;
@@ -82,7 +140,7 @@ void requireLine(const std::string& path, LineReader& reader, std::vector<std::s
 
 // One facet after its "facet normal" line. OpenMesh reads the three lines right
 // after "outer loop" as the vertices, so they must follow it directly.
-void scanFacet(const std::string& path, LineReader& reader, size_t facet) {
+void scanFacet(const std::string& path, LineReader& reader, size_t facet, std::vector<float>& corners) {
   std::vector<std::string_view> t;
   const std::string name = "facet " + std::to_string(facet);
   // OpenMesh matches "outer" or "OUTER" only.
@@ -97,6 +155,11 @@ void scanFacet(const std::string& path, LineReader& reader, size_t facet) {
       if (!parseDouble(t[k], value))
         failInput(path, name + ": '" + std::string(t[k]) + "' is not a number", reader.lineNumber());
       checkCoordinate(path, value, t[k], 3 * facet + c, reader.lineNumber());
+      // The float nearest the written number (not the double's rounding, which can differ).
+      std::string_view w = t[k].starts_with('+') ? t[k].substr(1) : t[k];
+      float f = 0.0f;
+      fast_float::from_chars(w.data(), w.data() + w.size(), f);
+      corners.push_back(f);
     }
   }
   for (const char* end : {"endloop", "endfacet"}) {
@@ -111,6 +174,7 @@ Scan scanAsciiStl(const std::string& path, std::string_view bytes) {
   Scan scan;
   LineReader reader(bytes);
   std::vector<std::string_view> t;
+  std::vector<float> corners;
   bool inSolid = false;
   while (nextStlLine(reader, t, true)) {
     const long ln = reader.lineNumber();
@@ -120,7 +184,7 @@ Scan scanAsciiStl(const std::string& path, std::string_view bytes) {
     } else if (isKeyword(t, 0, "endsolid")) {
       inSolid = false;
     } else if (isKeyword(t, 0, "facet") && isKeyword(t, 1, "normal") && t.size() == 5) {
-      scanFacet(path, reader, scan.faces++);
+      scanFacet(path, reader, scan.faces++, corners);
     } else {
       failInput(path, "expected 'facet normal nx ny nz' or 'endsolid'", ln);
     }
@@ -129,7 +193,7 @@ Scan scanAsciiStl(const std::string& path, std::string_view bytes) {
       if (w.find("outer") != std::string_view::npos || w.find("OUTER") != std::string_view::npos)
         failInput(path, "'outer' outside a facet's 'outer loop' line (OpenMesh's reader would misread it)", ln);
   }
-  scan.vertices = 3 * scan.faces;
+  weldFacets(scan, corners);
   return scan;
 }
 

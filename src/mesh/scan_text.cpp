@@ -1,9 +1,13 @@
 // Validation pass over the text formats OBJ and OFF (see scan.h), and the
 // helpers the scanners share.
 
+#include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <charconv>
 #include <cmath>
+
+#include <fast_float/fast_float.h>
 
 #include "hatch/core/error.h"
 #include "scan.h"
@@ -25,8 +29,8 @@ bool LineReader::next(std::string_view& line) {
   return true;
 }
 
-std::vector<std::string_view> splitTokens(std::string_view line) {
-  std::vector<std::string_view> out;
+void splitTokens(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
   auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
   size_t i = 0;
   while (i < line.size()) {
@@ -35,17 +39,20 @@ std::vector<std::string_view> splitTokens(std::string_view line) {
     while (i < line.size() && !isSpace(line[i])) ++i;
     if (i > start) out.push_back(line.substr(start, i - start));
   }
+}
+
+std::vector<std::string_view> splitTokens(std::string_view line) {
+  std::vector<std::string_view> out;
+  splitTokens(line, out);
   return out;
 }
 
 bool parseDouble(std::string_view token, double& value) {
   if (!token.empty() && token[0] == '+') token.remove_prefix(1);
   if (token.empty()) return false;
-  auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (ec == std::errc::result_out_of_range) {  // beyond double range: report as non-finite
-    value = HUGE_VAL;
-    return ptr == token.data() + token.size();
-  }
+  // fast_float: correctly rounded like from_chars, several times faster; out of range
+  // gives +-inf (reported as non-finite by checkCoordinate) or zero.
+  auto [ptr, ec] = fast_float::from_chars(token.data(), token.data() + token.size(), value);
   return ec == std::errc() && ptr == token.data() + token.size();
 }
 
@@ -133,48 +140,44 @@ long long objCornerIndex(const std::string& path, std::string_view token, size_t
 Scan scanObj(const std::string& path, std::string_view bytes) {
   requireText(path, bytes, "OBJ");
   Scan scan;
+  scan.positions.reserve(bytes.size() / 80);  // about 30 bytes a vertex, two faces of 25 a vertex
+  scan.corners.reserve(bytes.size() / 8);
+  scan.faceStart.reserve(bytes.size() / 25);
   struct Pending { long long index; size_t face; long line; };
   std::vector<Pending> forward;  // positive indices beyond the vertices read so far
   LineReader reader(bytes);
   std::string_view line;
-  bool inlineComments = false;
+  std::vector<std::string_view> tokens;
   while (reader.next(line)) {
-    const std::string_view content = stripComment(line);
-    std::vector<std::string_view> tokens = splitTokens(content);
+    splitTokens(stripComment(line), tokens);
     if (tokens.empty()) continue;
-    inlineComments |= content.size() < line.size();
     const long ln = reader.lineNumber();
     if (tokens[0] == "v") {
       scan.positions.push_back(parseVertex(path, tokens, 1, scan.vertices, ln));
       ++scan.vertices;
     } else if (tokens[0] == "f") {
       if (tokens.size() < 2) failInput(path, "face " + std::to_string(scan.faces) + " has no vertex indices", ln);
+      scan.beginFace();
       for (size_t k = 1; k < tokens.size(); ++k) {
         long long index = objCornerIndex(path, tokens[k], scan.faces, ln);
         const long long n = static_cast<long long>(scan.vertices);
         if (index < 0 && -index > n) indexOutOfRange(path, scan.faces, index, scan.vertices, ln);
         if (index > n) forward.push_back({index, scan.faces, ln});
+        // 0-based; a forward index is checked below, before it is used.
+        scan.corners.push_back(static_cast<int>(index < 0 ? n + index : std::min<long long>(index - 1, INT32_MAX)));
       }
       ++scan.faces;
     }
   }
+  scan.endFaces();
   for (const Pending& p : forward)
     if (p.index > static_cast<long long>(scan.vertices)) indexOutOfRange(path, p.face, p.index, scan.vertices, p.line);
-  // OpenMesh's OBJ reader takes a comment after a statement for indices
-  // ("f 1 2 #3" gives index -1): it reads a copy without comments then.
-  if (inlineComments) {
-    LineReader copy(bytes);
-    while (copy.next(line)) scan.normalized.append(stripComment(line)).append("\n");
-  }
   return scan;
 }
 
 // ---- OFF ----
-// OpenMesh 9's OFF reader misreads valid files (measured): a comment after the
-// header or between records, counts on the "OFF" line, and colours after a face
-// give garbage indices. So the scanner also writes a normalized copy (header,
-// counts, x y z per vertex, "k i0 .. ik-1" per face, no comments or colours) and
-// OpenMesh reads that.
+// Comments after the header or between records, counts on the "OFF" line and
+// colours after a face are accepted.
 
 namespace {
 
@@ -182,7 +185,7 @@ namespace {
 bool nextOffLine(LineReader& reader, std::vector<std::string_view>& tokens) {
   std::string_view line;
   while (reader.next(line)) {
-    tokens = splitTokens(stripComment(line));
+    splitTokens(stripComment(line), tokens);
     if (!tokens.empty()) return true;
   }
   return false;
@@ -217,15 +220,13 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
   if (tokens.size() < first + 2 || !parseInt(tokens[first], nv) || !parseInt(tokens[first + 1], nf) ||
       (tokens.size() > first + 2 && !parseInt(tokens[first + 2], ne)) || nv < 0 || nf < 0)
     failInput(path, "expected the counts 'vertices faces edges'", reader.lineNumber());
-  std::string& out = scan.normalized;
-  out = "OFF\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
+  scan.positions.reserve(static_cast<size_t>(std::min<long long>(nv, static_cast<long long>(bytes.size()))));
   // Vertices.
   for (long long v = 0; v < nv; ++v) {
     if (!nextOffLine(reader, tokens))
       failInput(path, "the header declares " + std::to_string(nv) + " vertices, the file ends after " +
                           std::to_string(v), reader.lineNumber() + 1);
     scan.positions.push_back(parseVertex(path, tokens, 0, static_cast<size_t>(v), reader.lineNumber()));
-    out.append(tokens[0]).append(" ").append(tokens[1]).append(" ").append(tokens[2]).append("\n");
   }
   scan.vertices = static_cast<size_t>(nv);
   // Faces: "k i0 .. ik-1 [colour]".
@@ -240,17 +241,17 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
     if (static_cast<long long>(tokens.size()) - 1 < k)
       failInput(path, "face " + fs + " declares " + std::to_string(k) + " vertices but lists " +
                           std::to_string(tokens.size() - 1), reader.lineNumber());
-    out.append(tokens[0]);
+    scan.beginFace();
     for (long long c = 1; c <= k; ++c) {
       long long index;
       if (!parseInt(tokens[c], index))
         failInput(path, "face " + fs + ": " + quoted(tokens[c]) + " is not a vertex index", reader.lineNumber());
       if (index < 0 || index >= nv)
         indexOutOfRange(path, static_cast<size_t>(f), index, scan.vertices, reader.lineNumber());
-      out.append(" ").append(tokens[c]);
+      scan.corners.push_back(static_cast<int>(index));
     }
-    out.append("\n");
   }
+  scan.endFaces();
   scan.faces = static_cast<size_t>(nf);
   // More records than the header declares: the counts are wrong (a vertex line
   // too many would otherwise have been read as a face).

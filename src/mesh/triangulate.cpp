@@ -88,7 +88,7 @@ void earClip(const std::vector<Vec2>& q, const std::vector<int>& poly, double fl
 
 }  // namespace
 
-bool triangulatePolygon(const std::vector<Vec3>& positions, const std::vector<int>& polygon, std::vector<Tri>& out) {
+bool triangulatePolygon(const std::vector<Vec3>& positions, std::span<const int> polygon, std::vector<Tri>& out) {
   // Drop repeated consecutive indices (cyclically): (a, b, b, c) is the triangle (a, b, c).
   std::vector<int> poly;
   poly.reserve(polygon.size());

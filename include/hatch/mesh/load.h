@@ -1,13 +1,13 @@
 #pragma once
-// Mesh input: OBJ, PLY (ASCII/binary), STL (ASCII/binary), OFF through OpenMesh's
-// readers, imported into a plain soup so that no face is lost or detached.
+// Mesh input: OBJ, PLY (ASCII/binary), STL (ASCII/binary), OFF, parsed by the
+// loader's own scanners (one pass over the memory-mapped file) into a plain soup,
+// so that no face is lost or detached.
 //
 // Faces keep the file's vertex indices (0-based; OBJ's 1-based and negative,
 // relative indices are resolved), so non-manifold edges and vertices, fins,
 // bow-ties, flipped faces and soups come through as they are. Positions are in
-// the file's model units, in double precision for OBJ, OFF and PLY (parsed by
-// the loader's own validation pass; OpenMesh's readers deliver floats) and as the
-// file's floats for STL, whose reader shares exactly equal positions.
+// the file's model units, in double precision for OBJ, OFF and PLY and as the
+// file's floats for STL, whose exactly equal corner positions share one vertex.
 // Polygons are triangulated: a fan from the first vertex when strictly convex in
 // the plane of their Newell normal, ear clipping otherwise (non-convex, or flat
 // corners); winding is kept.
@@ -25,7 +25,7 @@
 namespace hatch {
 
 struct LoadReport {
-  size_t verticesRead = 0;      // vertices in the file (STL: after OpenMesh shares equal positions)
+  size_t verticesRead = 0;      // vertices in the file (STL: distinct corner positions)
   size_t facesRead = 0;         // faces in the file (polygons count once)
   size_t polygonsTriangulated = 0;
   size_t degenerateDropped = 0; // zero-area or repeated-index triangles
