@@ -2,9 +2,12 @@
 
 #include "hatch/mesh/weld.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
-#include <unordered_map>
+
+#include "hash.h"
 
 namespace hatch {
 
@@ -40,20 +43,35 @@ struct Cell {
   bool operator==(const Cell& o) const { return x == o.x && y == o.y && z == o.z; }
 };
 
-struct CellHash {
-  size_t operator()(const Cell& c) const {
-    return static_cast<size_t>(c.x * 73856093) ^ static_cast<size_t>(c.y * 19349663) ^
-           static_cast<size_t>(c.z * 83492791);
+// The newest welded vertex of each grid cell: open addressing, power-of-two size.
+class CellTable {
+ public:
+  explicit CellTable(size_t capacity) : slots_(detail::tableSize(capacity), Slot{{0, 0, 0}, -1}) {}
+  // The slot of `c`: its vertex, or -1 if the cell is empty (then set it to insert).
+  int& at(const Cell& c) {
+    const std::uint64_t h = detail::hash3(static_cast<std::uint64_t>(c.x), static_cast<std::uint64_t>(c.y),
+                                          static_cast<std::uint64_t>(c.z));
+    for (size_t i = h & (slots_.size() - 1);; i = (i + 1) & (slots_.size() - 1)) {
+      Slot& s = slots_[i];
+      if (s.vertex < 0) {
+        s.cell = c;
+        return s.vertex;
+      }
+      if (s.cell == c) return s.vertex;
+    }
   }
+  int find(const Cell& c) const { return const_cast<CellTable*>(this)->at(c); }  // -1 if empty
+
+ private:
+  struct Slot {
+    Cell cell;
+    int vertex;
+  };
+  std::vector<Slot> slots_;
 };
 
-// Grid cell of `p` for cell size `h`, clamped so that huge coordinates stay representable.
-Cell cellOf(const Vec3& p, double h) {
-  auto q = [h](double x) {
-    const double c = std::floor(x / h);
-    return static_cast<std::int64_t>(std::clamp(c, -4.0e18, 4.0e18));
-  };
-  return {q(p.x()), q(p.y()), q(p.z())};
+std::int64_t cellIndex(double scaled) {
+  return static_cast<std::int64_t>(std::clamp(std::floor(scaled), -4.0e18, 4.0e18));
 }
 
 std::vector<bool> referencedVertices(const TriangleSoup& soup) {
@@ -66,43 +84,51 @@ std::vector<bool> referencedVertices(const TriangleSoup& soup) {
 }  // namespace
 
 // Greedy, in input order: each referenced vertex joins the earliest welded vertex
-// within `tolerance` (searched in the 27 grid cells around it, cell size =
-// tolerance), or starts a new one. Welded vertices therefore appear in the order of
-// their first input vertex and sit at its position; every merged vertex is within
-// `tolerance` of its welded vertex (no chaining). The result does not depend on
-// hash order, so it is deterministic.
+// within `tolerance`, or starts a new one. Welded vertices therefore appear in the
+// order of their first input vertex and sit at its position; every merged vertex is
+// within `tolerance` of its welded vertex (no chaining). The result does not depend
+// on hash order, so it is deterministic.
+// Search: a grid of cells 2 x tolerance wide, so the points within `tolerance` of p
+// lie in p's cell and, along each axis, at most the one neighbour on the side p is
+// nearer to (both near the middle, for rounding): 8 cells, not 27.
 WeldedMesh weldVertices(const TriangleSoup& soup, double tolerance) {
   WeldedMesh out;
   out.vertexMap.assign(soup.positions.size(), -1);
   const std::vector<bool> used = referencedVertices(soup);
-  const double h = tolerance > 0 ? tolerance : 1.0;  // tolerance 0: exact matches, any grid works
+  const double h = tolerance > 0 ? 2.0 * tolerance : 1.0;  // tolerance 0: exact matches, any grid works
   const double tol2 = tolerance * tolerance;
   auto close = [&](const Vec3& a, const Vec3& b) { return tolerance > 0 ? (a - b).squaredNorm() <= tol2 : a == b; };
-  // Grid of welded vertices: the newest in each cell, and a link to the previous one.
-  std::unordered_map<Cell, int, CellHash> newest;
-  newest.reserve(soup.positions.size());
-  std::vector<int> previous;
+  CellTable newest(soup.positions.size());
+  std::vector<int> previous;  // the welded vertex before it in its cell
   for (size_t i = 0; i < soup.positions.size(); ++i) {
     if (!used[i]) continue;
     const Vec3& p = soup.positions[i];
     int match = -1;
-    const Cell c = p.allFinite() ? cellOf(p, h) : Cell{0, 0, 0};
-    for (int n = 0; n < 27 && p.allFinite(); ++n) {
-      auto it = newest.find({c.x + n % 3 - 1, c.y + (n / 3) % 3 - 1, c.z + n / 9 - 1});
-      if (it == newest.end()) continue;
-      for (int w = it->second; w >= 0; w = previous[w])
-        if ((match < 0 || w < match) && close(out.mesh.positions[w], p)) match = w;
+    const bool finite = p.allFinite();
+    Cell c{0, 0, 0};
+    if (finite) {
+      std::int64_t lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) {
+        const double s = p[a] / h, f = s - std::floor(s);
+        const std::int64_t k = cellIndex(s);
+        (a == 0 ? c.x : a == 1 ? c.y : c.z) = k;
+        lo[a] = f < 0.5 + 1e-9 ? k - 1 : k;
+        hi[a] = f > 0.5 - 1e-9 ? k + 1 : k;
+      }
+      for (std::int64_t x = lo[0]; x <= hi[0]; ++x)
+        for (std::int64_t y = lo[1]; y <= hi[1]; ++y)
+          for (std::int64_t z = lo[2]; z <= hi[2]; ++z)
+            for (int w = newest.find({x, y, z}); w >= 0; w = previous[w])
+              if ((match < 0 || w < match) && close(out.mesh.positions[w], p)) match = w;
     }
     if (match < 0) {
       match = static_cast<int>(out.mesh.positions.size());
       out.mesh.positions.push_back(p);
       previous.push_back(-1);
-      if (p.allFinite()) {
-        auto [it, inserted] = newest.try_emplace(c, match);
-        if (!inserted) {
-          previous[match] = it->second;
-          it->second = match;
-        }
+      if (finite) {
+        int& slot = newest.at(c);
+        previous[match] = slot;
+        slot = match;
       }
     }
     out.vertexMap[i] = match;

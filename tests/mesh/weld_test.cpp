@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "hatch/mesh/weld.h"
 #include "support/mesh_suite.h"
 
@@ -75,6 +77,47 @@ TEST(Weld, ToleranceIsADistanceWithoutChaining) {
   z.positions = {{0, 0, 0}, {-0.0, 0, 0}, {1e-300, 0, 0}};
   z.triangles = {{0, 1, 2}};
   EXPECT_EQ(weldVertices(z, 0.0).vertexMap, (std::vector<int>{0, 0, 1}));
+}
+
+// The definition, by brute force: in input order, the earliest welded vertex within
+// `tolerance`, else a new one.
+std::vector<int> bruteForceWeld(const std::vector<Vec3>& p, double tolerance) {
+  std::vector<int> map(p.size());
+  std::vector<Vec3> welded;
+  for (size_t i = 0; i < p.size(); ++i) {
+    int match = -1;
+    for (size_t w = 0; w < welded.size() && match < 0; ++w)
+      if ((welded[w] - p[i]).squaredNorm() <= tolerance * tolerance) match = static_cast<int>(w);
+    if (match < 0) {
+      match = static_cast<int>(welded.size());
+      welded.push_back(p[i]);
+    }
+    map[i] = match;
+  }
+  return map;
+}
+
+TEST(Weld, MatchesTheBruteForceDefinitionOnClustersAtCellBorders) {
+  // Clusters of points spread about the tolerance around grid points of the cell
+  // size (2 x tolerance) and halfway between them, with exact copies and pairs
+  // exactly `tolerance` apart along an axis.
+  std::mt19937 rng(7);
+  for (double tol : {1e-3, 0.25, 1.0}) {
+    std::uniform_real_distribution<double> jitter(-1.5 * tol, 1.5 * tol);
+    std::uniform_int_distribution<int> site(-3, 3);
+    TriangleSoup s;
+    for (int i = 0; i < 600; ++i) {
+      Vec3 c(site(rng) * tol, site(rng) * tol, site(rng) * tol);  // cell borders and middles
+      Vec3 p = c + Vec3(jitter(rng), jitter(rng), jitter(rng)) * (i % 3 == 0 ? 0.0 : 1.0);
+      s.positions.push_back(p);
+      if (i % 5 == 0) s.positions.push_back(p + Vec3(tol, 0, 0));
+      if (i % 7 == 0) s.positions.push_back(p);
+    }
+    for (size_t i = 0; i + 2 < s.positions.size(); i += 3)
+      s.triangles.push_back({int(i), int(i + 1), int(i + 2)});
+    s.positions.resize(3 * s.triangles.size());
+    EXPECT_EQ(weldVertices(s, tol).vertexMap, bruteForceWeld(s.positions, tol)) << "tolerance " << tol;
+  }
 }
 
 TEST(Weld, UnreferencedVerticesAreLeftOutAndResultIsDeterministic) {
