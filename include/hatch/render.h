@@ -61,6 +61,7 @@ struct PreparedModel {
   ParticleSet particles;     // seeded on the surface, at rest (before any flow)
   Json stats = Json::object();    // the --stats members "model", "input", "particles"
   Json seconds = Json::object();  // wall seconds of "load", "index", "seed"
+  Json cpuSeconds = Json::object();  // the same stages' process CPU seconds (all threads)
 };
 
 // Loads `modelPath`, indexes it and seeds particles with params.seed (params.camera,

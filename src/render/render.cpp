@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 
@@ -22,20 +23,35 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Wall time per stage, in seconds, gathered into the --stats "seconds" object.
+// Process CPU time (all threads), seconds.
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// Wall and CPU time per stage, in seconds, gathered into the --stats "seconds" and
+// "cpu_seconds" objects (CPU: all threads; on a shared machine it says what a
+// stage costs when wall times mostly say how busy the machine was).
 class StageTimer {
  public:
-  explicit StageTimer(Json seconds = Json::object()) : seconds_(std::move(seconds)) {}
+  explicit StageTimer(Json seconds = Json::object(), Json cpuSeconds = Json::object())
+      : seconds_(std::move(seconds)), cpuSeconds_(std::move(cpuSeconds)) {}
   void lap(const char* stage) {
     auto now = Clock::now();
+    const double cpu = processCpuSeconds();
     seconds_[stage] = std::chrono::duration<double>(now - start_).count();
+    cpuSeconds_[stage] = cpu - cpuStart_;
     start_ = now;
+    cpuStart_ = cpu;
   }
   const Json& seconds() const { return seconds_; }
+  const Json& cpuSeconds() const { return cpuSeconds_; }
 
  private:
-  Json seconds_;
+  Json seconds_, cpuSeconds_;
   Clock::time_point start_ = Clock::now();
+  double cpuStart_ = processCpuSeconds();
 };
 
 // Drawing units per millimetre of paper.
@@ -203,7 +219,7 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
   stats["particles"] = particles.size();
   timer.lap("seed");
   return PreparedModel{modelPath,          std::move(soup),  std::move(surface),
-                       std::move(particles), std::move(stats), timer.seconds()};
+                       std::move(particles), std::move(stats), timer.seconds(), timer.cpuSeconds()};
 }
 
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
@@ -213,7 +229,7 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   RenderResult result;
   Json& stats = result.stats;
   stats = model.stats;
-  StageTimer timer(model.seconds);
+  StageTimer timer(model.seconds, model.cpuSeconds);
 
   // Camera, depth buffer, outline layer
   Camera camera = makeCamera(model.soup, params.camera, params.page.width, params.page.height);
@@ -237,6 +253,7 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   result.camera = camera;
   timer.lap("paths");
   stats["seconds"] = timer.seconds();
+  stats["cpu_seconds"] = timer.cpuSeconds();
   return result;
 }
 
