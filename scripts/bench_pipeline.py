@@ -22,7 +22,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-STAGES = ["load", "view", "seed", "field", "illustrate", "paths"]
+STAGES = ["load", "index", "view", "seed", "field", "illustrate", "paths"]
 
 
 def ladder(data, gen):
