@@ -7,7 +7,8 @@
 Runs `hatch MODEL -o X.svg --stats` for every row, thread count and binary, alternating
 (row by row, each repetition cycling through the binaries and thread counts), and prints
 medians. Wall is measured around the process, CPU (user + system) and peak RSS from its
-rusage; the stage columns are --stats "seconds" (wall) and "cpu_seconds" (all threads). Generated models (midpoint subdivisions) are written to --ladder once.
+rusage; the stage columns are --stats "seconds" (wall) and "cpu_seconds" (all threads).
+Generated models (midpoint subdivisions) are written to --ladder once.
 Standard library only.
 """
 import argparse
@@ -90,7 +91,8 @@ def main():
         print("# blender is not installed: the Freestyle peer was not run")
     for i, b in enumerate(a.bin):
         print(f"# bin {i}: {b}")
-    head = f"{'row':32s} {'bin':>3s} {'thr':>3s} {'faces':>7s} {'partic':>7s} {'wall s':>7s} {'cpu s':>7s} {'RSS MB':>7s} "
+    head = (f"{'row':32s} {'bin':>3s} {'thr':>3s} {'faces':>7s} {'partic':>7s} {'wall s':>7s} {'cpu s':>7s} "
+            f"{'RSS MB':>7s} ")
     print(head + " ".join(f"{s[:7]:>7s}" for s in STAGES) + "  | CPU: " + " ".join(f"{s[:7]:>7s}" for s in STAGES))
     out = os.path.join(tempfile.mkdtemp(prefix="hatch-bench-"), "out.svg")
     for name, path, extra, _ in rows:
