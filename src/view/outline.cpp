@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include "edge_map.h"
+#include "smooth_contour.h"
 #include "hatch/core/error.h"
 #include "hatch/mesh/weld.h"
 
@@ -56,7 +57,11 @@ bool isCrease(const TriangleSoup& m, const Side& s0, const Side& s1, double cosL
   return n0.dot(n1) < cosLimit;
 }
 
-std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const Camera& cam, const OutlineParams& p) {
+// Edges drawn as mesh edges: boundary and non-manifold edges always; contour edges
+// (isContour) among the others, except smooth ones when the smooth contour is drawn
+// (there the contour runs inside the faces); creases when asked.
+std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const std::vector<char>& smooth,
+                            const Camera& cam, const OutlineParams& p) {
   const int ne = static_cast<int>(map.edges.size());
   const double cosLimit = std::cos(p.creaseAngleDeg * kPi / 180.0);
   std::vector<char> pick(ne, 0);
@@ -69,17 +74,25 @@ std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const Cam
     }
     const Side& s0 = map.sides[e.first];
     const Side& s1 = map.sides[e.first + 1];
-    pick[k] = isContour(m, e, s0, s1, cam) || (p.creases && isCrease(m, s0, s1, cosLimit));
+    const bool contour = !(p.smoothContours && smooth[k]) && isContour(m, e, s0, s1, cam);
+    pick[k] = contour || (p.creases && isCrease(m, s0, s1, cosLimit));
   }
   return pick;
 }
 
-// A visible piece of an edge: drawing-space segment; vertex ids at ends that are
-// mesh vertices (-1 where the piece ends at a visibility change or near clip).
+// A visible piece of an edge or of a smooth-contour segment: drawing-space segment; at
+// each end the key through which it chains (a mesh vertex id, or vertex count + the
+// smooth edge the contour crosses there), -1 where it ends at a visibility change, the
+// near clip or an edge where the smooth contour stops.
 struct Piece {
   int from = -1, to = -1;
   Vec2 p0, p1;
+  bool contour = false;  // a piece of the smooth contour (not of a mesh edge)
 };
+
+// The triangles a visibility sample may lie behind without being hidden: those of its
+// own edge or neighbourhood. Sorted.
+using SelfSet = std::vector<int>;
 
 struct Sampler {
   const TriangleSoup& mesh;
@@ -88,7 +101,7 @@ struct Sampler {
   const DepthBuffer& depth;
   double tolerance, slackCap, step;
 
-  bool visible(const Vec3& p, const Edge& e, double tol) const {
+  bool visible(const Vec3& p, const SelfSet& self, double tol) const {
     const Vec3 q = cam.toDrawing(p);
     if (!cam.orthographic && !(q.z() >= cam.nearPlane)) return false;
     if (!(q.x() >= 0 && q.x() <= cam.width && q.y() >= 0 && q.y() <= cam.height)) return false;  // off the page
@@ -101,8 +114,7 @@ struct Sampler {
         if (i < 0 || j < 0 || i >= depth.cols() || j >= depth.rows()) return true;  // nothing covers it
         const int t = depth.pixelTriangle(static_cast<int>(i), static_cast<int>(j));
         if (t < 0 || q.z() <= depth.pixelDepth(static_cast<int>(i), static_cast<int>(j)) + tol) return true;
-        for (int s = e.first; s < e.first + e.count; ++s)
-          if (map.sides[s].tri == t) return true;
+        if (std::binary_search(self.begin(), self.end(), t)) return true;
       }
     return false;
   }
@@ -119,12 +131,12 @@ struct Sampler {
     return t1 > t0;
   }
 
-  void sample(const Edge& e, std::vector<Piece>& out) const;
+  // Visible pieces of the model-space segment a -> b, whose ends chain through keyA, keyB.
+  void sample(const Vec3& a, const Vec3& b, int keyA, int keyB, const SelfSet& self, std::vector<Piece>& out) const;
 };
 
-void Sampler::sample(const Edge& e, std::vector<Piece>& out) const {
-  const Vec3& a = mesh.positions[e.a];
-  const Vec3& b = mesh.positions[e.b];
+void Sampler::sample(const Vec3& a, const Vec3& b, int keyA, int keyB, const SelfSet& self,
+                     std::vector<Piece>& out) const {
   double t0, t1;
   if (!frontRange(a, b, t0, t1)) return;
   auto at = [&](double t) { return Vec3(a + t * (b - a)); };
@@ -136,7 +148,7 @@ void Sampler::sample(const Edge& e, std::vector<Piece>& out) const {
   const double slope = len > 0 ? std::abs(qb.z() - qa.z()) / len : 0.0;
   const double tol = tolerance + std::min(slackCap, slope * 1.5 / depth.pixelsPerUnit());
   auto param = [&](int k) { return t0 + (t1 - t0) * k / n; };
-  auto vis = [&](double t) { return visible(at(t), e, tol); };
+  auto vis = [&](double t) { return visible(at(t), self, tol); };
   // Bisection between a visible parameter and a hidden one: returns the last visible.
   auto boundary = [&](double in, double outT) {
     for (int it = 0; it < 8; ++it) {
@@ -147,11 +159,12 @@ void Sampler::sample(const Edge& e, std::vector<Piece>& out) const {
   };
   auto emit = [&](double s, double t, bool startsAtVertex, bool endsAtVertex) {
     Piece p;
-    p.from = startsAtVertex ? e.a : -1;
-    p.to = endsAtVertex ? e.b : -1;
+    p.from = startsAtVertex ? keyA : -1;
+    p.to = endsAtVertex ? keyB : -1;
     p.p0 = cam.toDrawing(at(s)).head<2>();
     p.p1 = cam.toDrawing(at(t)).head<2>();
-    if ((p.p1 - p.p0).norm() > 1e-9) out.push_back(p);
+    // A zero-length piece that links two others (the contour through a mesh vertex) stays.
+    if ((p.p1 - p.p0).norm() > 1e-9 || (p.from >= 0 && p.to >= 0 && p.from != p.to)) out.push_back(p);
   };
   bool prev = vis(param(0));
   double runStart = param(0);
@@ -209,9 +222,44 @@ std::vector<int> pairEnds(const std::vector<Piece>& pieces) {
   return partner;
 }
 
+// The interpolated contour's vertices lie on mesh edges, which sit inside the smooth
+// surface by a varying depth, so on coarse meshes the chain wobbles from side to side
+// every segment or two by a few degrees. Two passes of the (1/4, 1/2, 1/4) filter remove
+// that alternation; a vertex where the chain turns by more than kSmoothTurnDeg (a real
+// corner: a cusp, the meeting with a boundary) stays where it is, and so do the ends of an
+// open chain, and a point that the filter would move off the model's image (thin parts)
+// keeps its place. Repeated points (the contour through a vertex where g = 0) are dropped first.
+constexpr double kSmoothTurnDeg = 25.0;
+
+template <class OnModel>
+void smoothChain(std::vector<Vec2>& p, bool closed, const OnModel& onModel) {
+  p.erase(std::unique(p.begin(), p.end(), [](const Vec2& a, const Vec2& b) { return (a - b).norm() <= 1e-9; }),
+          p.end());
+  const size_t n = closed ? p.size() - 1 : p.size();  // closed: the last point repeats the first
+  if (n < 3) return;
+  const double cosLimit = std::cos(kSmoothTurnDeg * kPi / 180.0);
+  std::vector<char> corner(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    if (!closed && (i == 0 || i + 1 == n)) continue;
+    const Vec2 u = (p[i] - p[(i + n - 1) % n]).normalized(), w = (p[(i + 1) % n] - p[i]).normalized();
+    corner[i] = u.dot(w) < cosLimit;
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::vector<Vec2> q(p.begin(), p.begin() + n);
+    for (size_t i = closed ? 0 : 1; i < (closed ? n : n - 1); ++i)
+      if (!corner[i]) {
+        const Vec2 r = 0.25 * q[(i + n - 1) % n] + 0.5 * q[i] + 0.25 * q[(i + 1) % n];
+        const Vec2 &a = p[(i + n - 1) % n], &b = q[(i + 1) % n];
+        if (onModel(r) && onModel(0.5 * (a + r)) && onModel(0.5 * (r + b))) p[i] = r;
+      }
+    if (closed) p[n] = p[0];
+  }
+}
+
 // Chains pieces into polylines through paired ends: open chains first (from an
-// unpaired end), then the closed loops.
-std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces) {
+// unpaired end), then the closed loops. Chains of smooth-contour pieces are smoothed.
+template <class OnModel>
+std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces, const OnModel& onModel) {
   const int np = static_cast<int>(pieces.size());
   const std::vector<int> partner = pairEnds(pieces);
   std::vector<char> used(np, 0);
@@ -219,12 +267,16 @@ std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces) {
   auto walk = [&](int entry) {  // entry: the end through which the chain enters its first piece
     Stroke s;
     s.points.push_back(entry % 2 == 0 ? pieces[entry / 2].p0 : pieces[entry / 2].p1);
+    bool contour = true, closed = false;
     while (entry >= 0 && !used[entry / 2]) {
       const int k = entry / 2;
       used[k] = 1;
+      contour = contour && pieces[k].contour;
       s.points.push_back(entry % 2 == 0 ? pieces[k].p1 : pieces[k].p0);
       entry = partner[entry ^ 1];  // leave through the other end, enter the partner piece
+      closed = entry >= 0 && used[entry / 2];
     }
+    if (contour) smoothChain(s.points, closed, onModel);
     strokes.push_back(std::move(s));
   };
   for (int e = 0; e < 2 * np; ++e)
@@ -245,28 +297,54 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   Layer layer = makeLayer(LayerRole::Outline, params.width);
   if (soup.triangles.empty()) return layer;
 
-  // Weld, map edges, pick contour / boundary / non-manifold / crease edges
+  // Weld, map edges, pick boundary / non-manifold / contour / crease edges
   const double diag = computeBounds(soup).diagonal();
   const WeldedMesh welded = weldForTopology(soup);
   const TriangleSoup& m = welded.mesh;
   const EdgeMap map = detail::buildEdgeMap(m, detail::usableTriangles(m));
-  const std::vector<char> pick = pickEdges(m, map, camera, params);
-
-  // Visible pieces of the picked edges (each edge writes its own slot)
-  const double tol = params.depthTolerance ? *params.depthTolerance : 1e-3 * diag;
-  const Sampler sampler{m, map, camera, depth, tol, 0.02 * diag, params.sampleStep};
+  const detail::SmoothParts smooth = detail::smoothParts(m, map);
+  const std::vector<char> pick = pickEdges(m, map, smooth.smooth, camera, params);
   std::vector<int> picked;
   for (size_t k = 0; k < pick.size(); ++k)
     if (pick[k]) picked.push_back(static_cast<int>(k));
-  const int np = static_cast<int>(picked.size());
-  std::vector<std::vector<Piece>> perEdge(np);
+  std::vector<detail::ContourSegment> contour;
+  if (params.smoothContours) contour = detail::smoothContour(m, map, smooth, camera);
+
+  // Visible pieces of the picked edges and contour segments (each writes its own slot)
+  const double tol = params.depthTolerance ? *params.depthTolerance : 1e-3 * diag;
+  const Sampler sampler{m, map, camera, depth, tol, 0.02 * diag, params.sampleStep};
+  const detail::TriangleRings rings(m, map);
+  const int ne = static_cast<int>(picked.size()), nc = static_cast<int>(contour.size());
+  const int nv = static_cast<int>(m.positions.size());
+  std::vector<std::vector<Piece>> perItem(static_cast<size_t>(ne) + nc);
 #pragma omp parallel for schedule(dynamic, 64)
-  for (int k = 0; k < np; ++k) sampler.sample(map.edges[picked[k]], perEdge[k]);
+  for (int k = 0; k < ne + nc; ++k) {
+    if (k < ne) {
+      const Edge& e = map.edges[picked[k]];
+      SelfSet self;
+      for (int s = e.first; s < e.first + e.count; ++s) self.push_back(map.sides[s].tri);
+      std::sort(self.begin(), self.end());
+      sampler.sample(m.positions[e.a], m.positions[e.b], e.a, e.b, self, perItem[k]);
+    } else {
+      const detail::ContourSegment& c = contour[k - ne];
+      auto key = [&](int edge) { return edge >= 0 ? nv + edge : -1; };
+      sampler.sample(c.a, c.b, key(c.keyA), key(c.keyB), rings.twoRing(c.tri), perItem[k]);
+      for (Piece& piece : perItem[k]) piece.contour = true;
+    }
+  }
   std::vector<Piece> pieces;
-  for (const auto& v : perEdge) pieces.insert(pieces.end(), v.begin(), v.end());
+  for (const auto& v : perItem) pieces.insert(pieces.end(), v.begin(), v.end());
 
   // Chain pieces into long strokes
-  layer.strokes = chainPieces(pieces);
+  auto onModel = [&](const Vec2& q) {  // one of the 2 x 2 depth pixels around q shows the model
+    const double ppu = depth.pixelsPerUnit();
+    const int i0 = static_cast<int>(std::floor(q.x() * ppu - 0.5)), j0 = static_cast<int>(std::floor(q.y() * ppu - 0.5));
+    for (int j = j0; j <= j0 + 1; ++j)
+      for (int i = i0; i <= i0 + 1; ++i)
+        if (i >= 0 && j >= 0 && i < depth.cols() && j < depth.rows() && depth.pixelTriangle(i, j) >= 0) return true;
+    return false;
+  };
+  layer.strokes = chainPieces(pieces, onModel);
   return layer;
 }
 

@@ -221,6 +221,56 @@ bool onSliver(const TriangleSoup& s, const Camera& cam, const Vec2& q, double px
   return false;
 }
 
+// Total absolute turning of every stroke, in turns (a closed stroke counts its closing
+// corner too): a circle drawn once turns once, a zigzag around it far more.
+double totalTurns(const Layer& layer) {
+  double turning = 0;
+  for (const Stroke& s : layer.strokes) {
+    std::vector<Vec2> p;
+    for (const Vec2& q : s.points)
+      if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);
+    const bool closed = p.size() > 3 && (p.front() - p.back()).norm() < 1e-6;
+    if (closed) p.pop_back();
+    const size_t n = p.size();
+    for (size_t k = closed ? 0 : 1; k < (closed ? n : n - 1) && n >= 3; ++k) {
+      const Vec2 u = p[k] - p[(k + n - 1) % n], w = p[(k + 1) % n] - p[k];
+      turning += std::abs(std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w)));
+    }
+  }
+  return turning / (2 * kPi);
+}
+
+// Smooth contours (Hertzmann & Zorin 2000): the outline of a coarse sphere whose rings are
+// offset turns about once, as a circle does; along the mesh edges it zigzags (about 4 turns).
+TEST(Outline, CoarseSphereContourTurnsOnce) {
+  const TriangleSoup s = test::offsetRingSphere(12, 24);
+  for (bool ortho : {false, true})
+    for (double el : {20.0, 0.0, 55.0}) {
+      const CameraParams p = test::viewParams(30, el, ortho);
+      Rendered smooth = render(s, p, 200, 200, 4.0);
+      OutlineParams edges;
+      edges.smoothContours = false;
+      Rendered zigzag = render(s, p, 200, 200, 4.0, edges);
+      const double turns = totalTurns(smooth.layer), before = totalTurns(zigzag.layer);
+      EXPECT_GE(turns, 0.9) << "ortho " << ortho << " el " << el;
+      EXPECT_LE(turns, 1.3) << "ortho " << ortho << " el " << el;
+      EXPECT_GT(before, turns + 0.4) << "ortho " << ortho << " el " << el;
+      // All of it, in one or two strokes.
+      // The whole circle: as long as a circle of the points' mean distance from the centre.
+      const Vec2 centre = smooth.cam.toDrawing(Vec3::Zero()).head<2>();
+      double radius = 0;
+      size_t count = 0;
+      for (const Stroke& st : smooth.layer.strokes)
+        for (const Vec2& q : st.points) radius += (q - centre).norm(), ++count;
+      radius /= std::max<size_t>(count, 1);
+      const double length = inkLength(smooth.layer), edgeLength = inkLength(zigzag.layer);
+      EXPECT_GT(length, 0.97 * 2 * kPi * radius);
+      EXPECT_LE(smooth.layer.strokes.size(), 2u) << "ortho " << ortho << " el " << el;
+      std::printf("coarse sphere ortho %d el %.0f: %.2f turns (edges %.2f), %zu strokes, length %.1f (edges %.1f)\n",
+                  ortho, el, turns, before, smooth.layer.strokes.size(), length, edgeLength);
+    }
+}
+
 // Every outline sample lies within a pixel of a covered pixel (or on a sub-pixel sliver), inside the page, over
 // the whole suite and both projections; outlines are deterministic across thread counts.
 TEST(Outline, WholeSuite) {
@@ -241,7 +291,7 @@ TEST(Outline, WholeSuite) {
             near |= i >= 0 && j >= 0 && i < r.depth.cols() && j < r.depth.rows() && r.depth.pixelTriangle(i, j) >= 0;
         far += !near && !onSliver(m.soup, r.cam, q, 0.5);
       }
-      EXPECT_EQ(far, 0) << m.name;
+      EXPECT_EQ(far, 0) << m.name << (ortho ? " ortho" : " perspective");
       for (const Stroke& s : r.layer.strokes) EXPECT_GE(s.points.size(), 2u) << m.name;
       const int saved = omp_get_max_threads();
       omp_set_num_threads(1);

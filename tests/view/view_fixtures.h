@@ -26,6 +26,34 @@ inline TriangleSoup unitCube() {
   return s;
 }
 
+// A coarse UV sphere (radius 1, centre 0): `bands` latitude bands by `sectors` longitude
+// quads, every other ring of vertices turned by half a sector (so the mesh edges zigzag
+// around the outline), quads split in two, pole bands as fans; wound outward.
+inline TriangleSoup offsetRingSphere(int bands = 12, int sectors = 24) {
+  constexpr double kPi = 3.14159265358979323846;
+  TriangleSoup s;
+  s.positions.emplace_back(0, 1, 0);
+  for (int i = 1; i < bands; ++i) {
+    const double polar = kPi * i / bands;
+    for (int j = 0; j < sectors; ++j) {
+      const double az = 2 * kPi * (j + 0.5 * (i % 2)) / sectors;
+      s.positions.emplace_back(std::sin(polar) * std::cos(az), std::cos(polar), std::sin(polar) * std::sin(az));
+    }
+  }
+  s.positions.emplace_back(0, -1, 0);
+  const int south = static_cast<int>(s.positions.size()) - 1;
+  auto at = [&](int ring, int j) { return 1 + (ring - 1) * sectors + (j % sectors); };
+  for (int j = 0; j < sectors; ++j) {
+    s.triangles.push_back({0, at(1, j + 1), at(1, j)});
+    s.triangles.push_back({south, at(bands - 1, j), at(bands - 1, j + 1)});
+    for (int i = 1; i + 1 < bands; ++i) {
+      s.triangles.push_back({at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      s.triangles.push_back({at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+    }
+  }
+  return s;
+}
+
 // Every triangle's winding reversed.
 inline TriangleSoup reversed(TriangleSoup s) {
   for (Tri& t : s.triangles) std::swap(t[1], t[2]);

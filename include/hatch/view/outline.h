@@ -5,7 +5,12 @@
 // Steps: weld the soup (mesh/weld.h, tolerance 1e-6 of the bounding-box diagonal;
 // degenerate and duplicate triangles are ignored), map every edge to its incident
 // triangles, and pick
-//   * contour edges: two incident triangles that lie on the same side of the plane
+//   * the smooth contour (smoothContours, default; src/view/smooth_contour.h): the zero
+//     set of n . (p - eye) with vertex normals interpolated inside the faces (Hertzmann &
+//     Zorin 2000), one segment per triangle, on the smooth part of the mesh (edges shared
+//     by two consistently wound triangles whose normals are less than 60 degrees apart);
+//   * contour edges, on every other edge shared by two triangles (all of them without
+//     smoothContours): two incident triangles that lie on the same side of the plane
 //     through the edge and the eye (orthographic: the plane through the edge along the
 //     viewing axis). For a consistently wound pair this is exactly "one front-, one
 //     back-facing" (sign of dot(normal, eye - centroid)); as it uses each triangle's
@@ -16,14 +21,17 @@
 //   * boundary edges (one incident triangle) and non-manifold edges (3 or more);
 //   * with `creases`, edges whose dihedral angle (between the normals, made
 //     consistent across the edge) exceeds creaseAngleDeg.
-// Each picked edge is sampled every `sampleStep` drawing units on the page; a sample
-// is visible when one of the (up to) 2x2 depth-buffer pixels around its projection is
-// background, belongs to a triangle incident to the edge, or is not nearer than the
+// Each picked edge and contour segment is sampled every `sampleStep` drawing units on the
+// page; a sample is visible when one of the (up to) 2x2 depth-buffer pixels around its
+// projection is background, belongs to a triangle incident to the edge (for a contour
+// segment: within two rings of its triangle, the surface that hides an interpolated
+// contour from itself where it runs on back faces), or is not nearer than the
 // sample minus the tolerance (depthTolerance plus a slope allowance of 1.5 pixels of
 // the edge's own depth change, capped at 2% of the diagonal); samples off the page or
 // (perspective) nearer than the near plane are not visible, so the layer is clipped to
-// the page. Visibility changes are located by bisection. Visible pieces are chained into polylines through welded
-// vertices: where two pieces meet they always join; where three or more meet, the
+// the page. Visibility changes are located by bisection. Visible pieces are chained into
+// polylines through welded vertices and through the points where the smooth contour
+// crosses an edge: where two pieces meet they always join; where three or more meet, the
 // straightest pairs join (turning by less than 60 degrees).
 // Output: drawing coordinates; empty soup -> empty layer. Deterministic for any
 // thread count.
@@ -40,12 +48,14 @@ struct OutlineParams {
   double width = 0.5;          // pen width, drawing units... set by the CLI from the page
   double sampleStep = 0.5;     // visibility test every this many drawing units along an edge
   std::optional<double> depthTolerance;  // model units, > 0; none: 1e-3 of the bounding-box diagonal
+  bool smoothContours = true;  // contours inside the faces from vertex normals (Hertzmann & Zorin 2000);
+                               // false: every contour along mesh edges
   bool creases = false;        // also draw sharp feature edges (dihedral > creaseAngleDeg)
   double creaseAngleDeg = 60;  // degrees between the two face normals
 };
 
-// Edges between a front- and a back-facing triangle of the welded mesh, plus
-// boundary edges (and non-manifold edges), clipped to their visible parts.
+// The smooth contour and the contour edges of the welded mesh, plus boundary edges
+// (and non-manifold edges), clipped to their visible parts.
 // `depth` must have been built from the same soup and camera (triangle indices are
 // the soup's). Throws Error(Usage) on a non-positive sampleStep or depthTolerance.
 Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
