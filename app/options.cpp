@@ -160,6 +160,10 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--min-stroke", o.params.minStroke, "Fragments shorter than this are dropped, mm")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--creases", o.params.outline.creaseAngleDeg,
+                 "Draw edges whose faces meet at more than DEG degrees (outline layer; 180: none)")
+      ->check(CLI::Range(0.0, 180.0))
+      ->capture_default_str();
   app.add_option("--layers", o.layers, "Layers to write, comma-separated: outline, hatch, cross, silhouette")
       ->capture_default_str();
 }

@@ -75,7 +75,7 @@ std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const std
     const Side& s0 = map.sides[e.first];
     const Side& s1 = map.sides[e.first + 1];
     const bool contour = !(p.smoothContours && smooth[k]) && isContour(m, e, s0, s1, cam);
-    pick[k] = contour || (p.creases && isCrease(m, s0, s1, cosLimit));
+    pick[k] = contour || (p.creaseAngleDeg < 180 && isCrease(m, s0, s1, cosLimit));
   }
   return pick;
 }
@@ -294,6 +294,8 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
     throw Error(Error::Kind::Usage, "", "outline sample step must be positive");
   if (params.depthTolerance && !(*params.depthTolerance > 0))
     throw Error(Error::Kind::Usage, "", "outline depth tolerance must be positive");
+  if (!(params.creaseAngleDeg >= 0 && params.creaseAngleDeg <= 180))
+    throw Error(Error::Kind::Usage, "", "the crease angle must lie in [0, 180] degrees");
   Layer layer = makeLayer(LayerRole::Outline, params.width);
   if (soup.triangles.empty()) return layer;
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <bit>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -164,13 +165,14 @@ TEST(Outline, RepeatedTrianglesCountOnce) {
 }
 
 // Creases: a cube seen from a corner shows its hexagonal silhouette, plus the three
-// edges at the front corner when creases are on.
+// edges at the front corner when creases are on (the default).
 TEST(Outline, CubeCreases) {
   TriangleSoup s = test::unitCube();
   const CameraParams p = test::viewParams(45, 35.264, true, 10.0);
-  Rendered plain = render(s, p, 100, 100);
+  OutlineParams none;
+  none.creaseAngleDeg = 180;
+  Rendered plain = render(s, p, 100, 100, 2.0, none);
   OutlineParams op;
-  op.creases = true;
   Rendered creased = render(s, p, 100, 100, 2.0, op);
   const Camera& cam = plain.cam;
   auto len2 = [&](int a, int b) {
@@ -187,6 +189,60 @@ TEST(Outline, CubeCreases) {
   // silhouette (the documented footprint of the visibility test): 3 x 1.5 px at 2 px/unit.
   EXPECT_GT(inkLength(creased.layer), hexagon + spokes - 1e-3 * hexagon);
   EXPECT_LT(inkLength(creased.layer), hexagon + spokes + 3 * 1.5 * 0.5);
+}
+
+// A box (2 x 1 x 0.6, 12 crease edges) from several perspective views: the outline is the
+// crease edges that a front-facing side touches (9 from a corner view, 7 from an edge
+// view, the rest hidden), each drawn whole; with --creases 180 only the silhouette.
+TEST(Outline, BoxCreasesVisibleOnesDrawn) {
+  TriangleSoup s = test::unitCube();
+  for (Vec3& v : s.positions) v = v.cwiseProduct(Vec3(2.0, 1.0, 0.6));
+  for (const auto& [az, el] : {std::pair{30.0, 25.0}, {-60.0, 40.0}, {150.0, -20.0}, {0.0, 30.0}}) {
+    const CameraParams p = test::viewParams(az, el, false);
+    Rendered r = render(s, p, 200, 200, 4.0);
+    OutlineParams none;
+    none.creaseAngleDeg = 180;
+    Rendered plain = render(s, p, 200, 200, 4.0, none);
+    // An edge is visible when one of its two sides faces the eye (a convex box).
+    auto faces = [&](int t) {
+      const Tri& f = s.triangles[t];
+      const Vec3 n = (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]);
+      return n.dot(r.cam.eye - s.positions[f[0]]) > 0;
+    };
+    double visible = 0, silhouette = 0;
+    int drawn = 0;
+    for (int a = 0; a < 8; ++a)
+      for (int b = a + 1; b < 8; ++b) {
+        if (std::popcount(static_cast<unsigned>(a ^ b)) != 1) continue;  // the 12 box edges
+        int front = 0, sides = 0;
+        for (int t = 0; t < 12; ++t) {
+          const Tri& f = s.triangles[t];
+          const bool hasA = f[0] == a || f[1] == a || f[2] == a, hasB = f[0] == b || f[1] == b || f[2] == b;
+          if (hasA && hasB) ++sides, front += faces(t);
+        }
+        if (sides != 2 || front == 0) continue;  // a face diagonal, or hidden
+        const double len = (r.cam.toDrawing(s.positions[a]) - r.cam.toDrawing(s.positions[b])).head<2>().norm();
+        visible += len;
+        if (front == 1) silhouette += len;
+        ++drawn;
+      }
+    EXPECT_GE(drawn, 7) << az << "," << el;
+    EXPECT_NEAR(inkLength(r.layer), visible, 0.01 * visible + 3 * 1.5 * 0.25) << az << "," << el;
+    EXPECT_NEAR(inkLength(plain.layer), silhouette, 0.01 * silhouette + 3 * 1.5 * 0.25) << az << "," << el;
+  }
+}
+
+// A smooth surface has no crease: the default outline of spheres and a torus is the one
+// without creases.
+TEST(Outline, SmoothSurfacesHaveNoCreases) {
+  OutlineParams none;
+  none.creaseAngleDeg = 180;
+  for (const TriangleSoup& s : {test::icosphere(3), test::offsetRingSphere(12, 24), test::torus()}) {
+    const CameraParams p = test::viewParams(30, 20, false);
+    Rendered a = render(s, p, 100, 100), b = render(s, p, 100, 100, 2.0, none);
+    ASSERT_EQ(a.layer.strokes.size(), b.layer.strokes.size());
+    for (size_t k = 0; k < a.layer.strokes.size(); ++k) EXPECT_EQ(a.layer.strokes[k].points, b.layer.strokes[k].points);
+  }
 }
 
 // Fixtures with fins, bow-ties and flipped faces: no crash, a silhouette, not every edge.
@@ -341,6 +397,11 @@ TEST(Outline, EmptyAndBadParams) {
   OutlineParams bad;
   bad.sampleStep = 0;
   EXPECT_THROW(drawOutline(empty, cam, d, bad), Error);
+  for (double deg : {-1.0, 181.0, std::nan("")}) {
+    OutlineParams crease;
+    crease.creaseAngleDeg = deg;
+    EXPECT_THROW(drawOutline(empty, cam, d, crease), Error) << deg;
+  }
 }
 
 }  // namespace

@@ -19,8 +19,8 @@
 //     edge-on triangle counts as back-facing (taking the second triangle with the
 //     winding consistent with the first), so silhouettes of axis-aligned views stay closed;
 //   * boundary edges (one incident triangle) and non-manifold edges (3 or more);
-//   * with `creases`, edges whose dihedral angle (between the normals, made
-//     consistent across the edge) exceeds creaseAngleDeg.
+//   * creases: edges shared by two triangles whose dihedral angle (between the normals,
+//     made consistent across the edge) exceeds creaseAngleDeg (180: none), where visible.
 // Each picked edge and contour segment is sampled every `sampleStep` drawing units on the
 // page; a sample is visible when one of the (up to) 2x2 depth-buffer pixels around its
 // projection is background, belongs to a triangle incident to the edge (for a contour
@@ -50,14 +50,17 @@ struct OutlineParams {
   std::optional<double> depthTolerance;  // model units, > 0; none: 1e-3 of the bounding-box diagonal
   bool smoothContours = true;  // contours inside the faces from vertex normals (Hertzmann & Zorin 2000);
                                // false: every contour along mesh edges
-  bool creases = false;        // also draw sharp feature edges (dihedral > creaseAngleDeg)
-  double creaseAngleDeg = 60;  // degrees between the two face normals
+  double creaseAngleDeg = 60;  // degrees between the two face normals above which an edge is drawn as a
+                               // crease (CAD features); 180: no creases. 60 is also where the smooth
+                               // contour stops averaging normals, so it ends on the drawn creases
+                               // (README, "Creases")
 };
 
 // The smooth contour and the contour edges of the welded mesh, plus boundary edges
 // (and non-manifold edges), clipped to their visible parts.
 // `depth` must have been built from the same soup and camera (triangle indices are
-// the soup's). Throws Error(Usage) on a non-positive sampleStep or depthTolerance.
+// the soup's). Throws Error(Usage) on a non-positive sampleStep or depthTolerance, or a crease
+// angle outside [0, 180].
 Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
                   const OutlineParams& params);
 
