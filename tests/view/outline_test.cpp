@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <bit>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -164,13 +165,14 @@ TEST(Outline, RepeatedTrianglesCountOnce) {
 }
 
 // Creases: a cube seen from a corner shows its hexagonal silhouette, plus the three
-// edges at the front corner when creases are on.
+// edges at the front corner when creases are on (the default).
 TEST(Outline, CubeCreases) {
   TriangleSoup s = test::unitCube();
   const CameraParams p = test::viewParams(45, 35.264, true, 10.0);
-  Rendered plain = render(s, p, 100, 100);
+  OutlineParams none;
+  none.creaseAngleDeg = 180;
+  Rendered plain = render(s, p, 100, 100, 2.0, none);
   OutlineParams op;
-  op.creases = true;
   Rendered creased = render(s, p, 100, 100, 2.0, op);
   const Camera& cam = plain.cam;
   auto len2 = [&](int a, int b) {
@@ -187,6 +189,60 @@ TEST(Outline, CubeCreases) {
   // silhouette (the documented footprint of the visibility test): 3 x 1.5 px at 2 px/unit.
   EXPECT_GT(inkLength(creased.layer), hexagon + spokes - 1e-3 * hexagon);
   EXPECT_LT(inkLength(creased.layer), hexagon + spokes + 3 * 1.5 * 0.5);
+}
+
+// A box (2 x 1 x 0.6, 12 crease edges) from several perspective views: the outline is the
+// crease edges that a front-facing side touches (9 from a corner view, 7 from an edge
+// view, the rest hidden), each drawn whole; with --creases 180 only the silhouette.
+TEST(Outline, BoxCreasesVisibleOnesDrawn) {
+  TriangleSoup s = test::unitCube();
+  for (Vec3& v : s.positions) v = v.cwiseProduct(Vec3(2.0, 1.0, 0.6));
+  for (const auto& [az, el] : {std::pair{30.0, 25.0}, {-60.0, 40.0}, {150.0, -20.0}, {0.0, 30.0}}) {
+    const CameraParams p = test::viewParams(az, el, false);
+    Rendered r = render(s, p, 200, 200, 4.0);
+    OutlineParams none;
+    none.creaseAngleDeg = 180;
+    Rendered plain = render(s, p, 200, 200, 4.0, none);
+    // An edge is visible when one of its two sides faces the eye (a convex box).
+    auto faces = [&](int t) {
+      const Tri& f = s.triangles[t];
+      const Vec3 n = (s.positions[f[1]] - s.positions[f[0]]).cross(s.positions[f[2]] - s.positions[f[0]]);
+      return n.dot(r.cam.eye - s.positions[f[0]]) > 0;
+    };
+    double visible = 0, silhouette = 0;
+    int drawn = 0;
+    for (int a = 0; a < 8; ++a)
+      for (int b = a + 1; b < 8; ++b) {
+        if (std::popcount(static_cast<unsigned>(a ^ b)) != 1) continue;  // the 12 box edges
+        int front = 0, sides = 0;
+        for (int t = 0; t < 12; ++t) {
+          const Tri& f = s.triangles[t];
+          const bool hasA = f[0] == a || f[1] == a || f[2] == a, hasB = f[0] == b || f[1] == b || f[2] == b;
+          if (hasA && hasB) ++sides, front += faces(t);
+        }
+        if (sides != 2 || front == 0) continue;  // a face diagonal, or hidden
+        const double len = (r.cam.toDrawing(s.positions[a]) - r.cam.toDrawing(s.positions[b])).head<2>().norm();
+        visible += len;
+        if (front == 1) silhouette += len;
+        ++drawn;
+      }
+    EXPECT_GE(drawn, 7) << az << "," << el;
+    EXPECT_NEAR(inkLength(r.layer), visible, 0.01 * visible + 3 * 1.5 * 0.25) << az << "," << el;
+    EXPECT_NEAR(inkLength(plain.layer), silhouette, 0.01 * silhouette + 3 * 1.5 * 0.25) << az << "," << el;
+  }
+}
+
+// A smooth surface has no crease: the default outline of spheres and a torus is the one
+// without creases.
+TEST(Outline, SmoothSurfacesHaveNoCreases) {
+  OutlineParams none;
+  none.creaseAngleDeg = 180;
+  for (const TriangleSoup& s : {test::icosphere(3), test::offsetRingSphere(12, 24), test::torus()}) {
+    const CameraParams p = test::viewParams(30, 20, false);
+    Rendered a = render(s, p, 100, 100), b = render(s, p, 100, 100, 2.0, none);
+    ASSERT_EQ(a.layer.strokes.size(), b.layer.strokes.size());
+    for (size_t k = 0; k < a.layer.strokes.size(); ++k) EXPECT_EQ(a.layer.strokes[k].points, b.layer.strokes[k].points);
+  }
 }
 
 // Fixtures with fins, bow-ties and flipped faces: no crash, a silhouette, not every edge.
@@ -221,6 +277,56 @@ bool onSliver(const TriangleSoup& s, const Camera& cam, const Vec2& q, double px
   return false;
 }
 
+// Total absolute turning of every stroke, in turns (a closed stroke counts its closing
+// corner too): a circle drawn once turns once, a zigzag around it far more.
+double totalTurns(const Layer& layer) {
+  double turning = 0;
+  for (const Stroke& s : layer.strokes) {
+    std::vector<Vec2> p;
+    for (const Vec2& q : s.points)
+      if (p.empty() || (q - p.back()).norm() > 1e-9) p.push_back(q);
+    const bool closed = p.size() > 3 && (p.front() - p.back()).norm() < 1e-6;
+    if (closed) p.pop_back();
+    const size_t n = p.size();
+    for (size_t k = closed ? 0 : 1; k < (closed ? n : n - 1) && n >= 3; ++k) {
+      const Vec2 u = p[k] - p[(k + n - 1) % n], w = p[(k + 1) % n] - p[k];
+      turning += std::abs(std::atan2(u.x() * w.y() - u.y() * w.x(), u.dot(w)));
+    }
+  }
+  return turning / (2 * kPi);
+}
+
+// Smooth contours (Hertzmann & Zorin 2000): the outline of a coarse sphere whose rings are
+// offset turns about once, as a circle does; along the mesh edges it zigzags (about 4 turns).
+TEST(Outline, CoarseSphereContourTurnsOnce) {
+  const TriangleSoup s = test::offsetRingSphere(12, 24);
+  for (bool ortho : {false, true})
+    for (double el : {20.0, 0.0, 55.0}) {
+      const CameraParams p = test::viewParams(30, el, ortho);
+      Rendered smooth = render(s, p, 200, 200, 4.0);
+      OutlineParams edges;
+      edges.smoothContours = false;
+      Rendered zigzag = render(s, p, 200, 200, 4.0, edges);
+      const double turns = totalTurns(smooth.layer), before = totalTurns(zigzag.layer);
+      EXPECT_GE(turns, 0.9) << "ortho " << ortho << " el " << el;
+      EXPECT_LE(turns, 1.3) << "ortho " << ortho << " el " << el;
+      EXPECT_GT(before, turns + 0.4) << "ortho " << ortho << " el " << el;
+      // All of it, in one or two strokes.
+      // The whole circle: as long as a circle of the points' mean distance from the centre.
+      const Vec2 centre = smooth.cam.toDrawing(Vec3::Zero()).head<2>();
+      double radius = 0;
+      size_t count = 0;
+      for (const Stroke& st : smooth.layer.strokes)
+        for (const Vec2& q : st.points) radius += (q - centre).norm(), ++count;
+      radius /= std::max<size_t>(count, 1);
+      const double length = inkLength(smooth.layer), edgeLength = inkLength(zigzag.layer);
+      EXPECT_GT(length, 0.97 * 2 * kPi * radius);
+      EXPECT_LE(smooth.layer.strokes.size(), 2u) << "ortho " << ortho << " el " << el;
+      std::printf("coarse sphere ortho %d el %.0f: %.2f turns (edges %.2f), %zu strokes, length %.1f (edges %.1f)\n",
+                  ortho, el, turns, before, smooth.layer.strokes.size(), length, edgeLength);
+    }
+}
+
 // Every outline sample lies within a pixel of a covered pixel (or on a sub-pixel sliver), inside the page, over
 // the whole suite and both projections; outlines are deterministic across thread counts.
 TEST(Outline, WholeSuite) {
@@ -241,7 +347,7 @@ TEST(Outline, WholeSuite) {
             near |= i >= 0 && j >= 0 && i < r.depth.cols() && j < r.depth.rows() && r.depth.pixelTriangle(i, j) >= 0;
         far += !near && !onSliver(m.soup, r.cam, q, 0.5);
       }
-      EXPECT_EQ(far, 0) << m.name;
+      EXPECT_EQ(far, 0) << m.name << (ortho ? " ortho" : " perspective");
       for (const Stroke& s : r.layer.strokes) EXPECT_GE(s.points.size(), 2u) << m.name;
       const int saved = omp_get_max_threads();
       omp_set_num_threads(1);
@@ -291,6 +397,11 @@ TEST(Outline, EmptyAndBadParams) {
   OutlineParams bad;
   bad.sampleStep = 0;
   EXPECT_THROW(drawOutline(empty, cam, d, bad), Error);
+  for (double deg : {-1.0, 181.0, std::nan("")}) {
+    OutlineParams crease;
+    crease.creaseAngleDeg = deg;
+    EXPECT_THROW(drawOutline(empty, cam, d, crease), Error) << deg;
+  }
 }
 
 }  // namespace
