@@ -46,7 +46,7 @@ add_library(hatch_all INTERFACE)
 target_link_libraries(hatch_all INTERFACE hatch_render hatch_batch)
 add_library(hatch::hatch ALIAS hatch_all)
 
-add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp)
+add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp app/batch_cli.cpp app/progress.cpp)
 target_link_libraries(hatch PRIVATE hatch::hatch CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}"
   HATCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

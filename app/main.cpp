@@ -11,23 +11,13 @@
 #include "hatch/core/error.h"
 #include "hatch/output/write.h"
 #include "hatch/render.h"
+#include "batch_cli.h"
 #include "options.h"
+#include "progress.h"
 
 namespace {
 
 constexpr int kExitOk = 0, kExitRuntime = 1, kExitUsage = 2;
-
-class StderrLogger : public hatch::Logger {
- public:
-  explicit StderrLogger(bool verbose) : verbose_(verbose) {}
-  void info(const std::string& m) override {
-    if (verbose_) std::cerr << "hatch: " << m << "\n";
-  }
-  void warn(const std::string& m) override { std::cerr << "hatch: warning: " << m << "\n"; }
-
- private:
-  bool verbose_;
-};
 
 // Where --plotter NAME is looked up: the installed share directory next to the
 // binary (P/bin/hatch -> P/share/hatch/plotters), then the source tree's data/plotters.
@@ -40,10 +30,26 @@ std::vector<std::string> plotterDirs() {
   return dirs;
 }
 
-std::string commandLine(int argc, char** argv) {
-  std::string line = "hatch";
-  for (int i = 1; i < argc; ++i) line += std::string(" ") + argv[i];
-  return line;
+// One model, one view, -o naming a file: the drawing in each format, --camera-out, --stats.
+int runSingle(const CliOptions& opt, const std::string& model, const hatch::RenderParams& params, Console& log) {
+  hatch::OutputParams out = outputParams(opt);
+  hatch::ViewJob view;
+  view.azimuthDeg = params.camera.azimuthDeg;
+  view.elevationDeg = params.camera.elevationDeg;
+  view.outputs = {opt.output};
+  if (!opt.batch.formats.empty()) view.outputs = outputPaths(outputStem(opt.output), "", opt.batch.formats, "");
+  for (const std::string& path : view.outputs) {
+    if (opt.cameraOut == path) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
+    hatch::outputFormatFor(path);  // an unknown extension fails before any work
+  }
+  hatch::ViewResult result = hatch::runModelJob({model, {view}, ""}, params, out, false, &log).front();
+  if (result.status == hatch::JobStatus::Failed) {
+    std::cerr << "hatch: " << result.error << "\n";
+    return result.errorKind == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
+  }
+  if (!opt.cameraOut.empty()) hatch::writeFileAtomic(opt.cameraOut, hatch::cameraJson(result.camera) + "\n");
+  if (opt.stats) std::cout << result.stats.dump() << "\n";
+  return kExitOk;
 }
 
 }  // namespace
@@ -64,36 +70,22 @@ int main(int argc, char** argv) {
     std::cerr << "hatch: " << e.what() << " (see hatch --help)\n";
     return kExitUsage;
   }
-  StderrLogger log(opt.verbose);
+  const BatchCli& b = opt.batch;
+  bool batch = isFolderOutput(opt.output) || opt.inputs.size() > 1 || std::filesystem::is_directory(opt.inputs[0]) ||
+               !b.views.empty() || b.turntable > 0 || !b.report.empty() || !b.shard.empty() || b.skipExisting;
+  Console log(opt.verbose, !b.quiet);
+  std::string model = opt.inputs.empty() ? "" : opt.inputs.front();
   try {
     opt.plotterDirs = plotterDirs();
     hatch::RenderParams params = toRenderParams(opt);
-    params.title = std::filesystem::path(opt.model).filename().string();
-    params.description = commandLine(argc, argv);
-    hatch::OutputParams out;
-    out.dpi = opt.dpi;
-    out.previewTravel = opt.previewTravel;
-    hatch::ViewJob view;
-    view.azimuthDeg = params.camera.azimuthDeg;
-    view.elevationDeg = params.camera.elevationDeg;
-    view.outputs = outputPaths(opt.output, opt.batch.formats);
-    for (const std::string& path : view.outputs) {
-      if (opt.cameraOut == path) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
-      hatch::outputFormatFor(path);  // an unknown extension fails before any work
-    }
-    hatch::ViewResult result = hatch::runModelJob({opt.model, {view}}, params, out, false, &log).front();
-    if (result.status == hatch::JobStatus::Failed) {
-      std::cerr << "hatch: " << result.error << "\n";
-      return result.errorKind == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
-    }
-    if (!opt.cameraOut.empty()) hatch::writeFileAtomic(opt.cameraOut, hatch::cameraJson(result.camera) + "\n");
-    if (opt.stats) std::cout << result.stats.dump() << "\n";
-    return kExitOk;
+    params.description = recordedCommandLine(argc, argv);
+    if (batch) return runBatch(opt, params, params.description, log);
+    return runSingle(opt, model, params, log);
   } catch (const hatch::Error& e) {
     std::cerr << "hatch: " << e.what() << "\n";
     return e.kind() == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
   } catch (const std::exception& e) {
-    std::cerr << "hatch: " << opt.model << ": " << e.what() << "\n";
+    std::cerr << "hatch: " << model << ": " << e.what() << "\n";
     return kExitRuntime;
   }
 }

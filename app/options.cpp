@@ -207,8 +207,10 @@ hatch::PageParams pageFor(const CliOptions& o, const std::optional<hatch::Plotte
 }  // namespace
 
 void defineOptions(CLI::App& app, CliOptions& o) {
-  app.add_option("model", o.model, "Input model: OBJ, PLY, STL or OFF")->required();
-  app.add_option("-o,--output", o.output, "Output drawing: .svg, .hpgl (or .plt), .pdf or .png")->required();
+  app.add_option("models", o.inputs, "Input models (OBJ, PLY, STL, OFF), or folders searched for them")->required();
+  app.add_option("-o,--output", o.output,
+                 "Output drawing: .svg, .hpgl (or .plt), .pdf or .png; or a folder (ending in /) for a batch")
+      ->required();
   app.add_flag("--stats", o.stats, "Print one JSON object of statistics on stdout after the run");
   app.add_flag("-v,--verbose", o.verbose, "Progress on stderr");
   app.set_version_flag("--version", std::string("hatch ") + HATCH_VERSION);

@@ -15,7 +15,8 @@ class App;
 
 struct CliOptions {
   hatch::RenderParams params;
-  std::string model, output, cameraOut;
+  std::vector<std::string> inputs;  // models or folders of models
+  std::string output, cameraOut;
   bool stats = false, verbose = false, previewTravel = false;
   double dpi = 96;
   std::string view = "30,20", up = "y", eye, target, size = "800,800px", light;

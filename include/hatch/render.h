@@ -55,6 +55,10 @@ struct RenderResult {
   Json stats = Json::object();       // the --stats object
 };
 
+// Throws Error(Usage) naming the option when `params` cannot be rendered (checked
+// again by prepareModel and renderView; callers may check before any work).
+void validateParams(const RenderParams& params);
+
 using FrameCallback = std::function<void(int, const Drawing&)>;
 
 // The view-independent part of a render: what every view of one model shares.

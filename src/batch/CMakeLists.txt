@@ -1,2 +1,2 @@
-hatch_module(batch SOURCES job.cpp DEPS hatch_render)
+hatch_module(batch SOURCES job.cpp runner.cpp work_list.cpp DEPS hatch_render)
 target_compile_definitions(hatch_batch PRIVATE HATCH_VERSION="${PROJECT_VERSION}")

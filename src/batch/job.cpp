@@ -10,6 +10,8 @@
 #include <optional>
 #include <sstream>
 
+#include "hatch/batch/work_list.h"
+
 namespace hatch {
 namespace {
 
@@ -27,6 +29,7 @@ ViewResult failureOf(const std::exception_ptr& caught, const std::string& input)
   try {
     std::rethrow_exception(caught);
   } catch (const Error& e) {
+    if (e.file().empty()) return failure(Error(e.kind(), input, e.cause(), e.line(), e.offset()));
     return failure(e);
   } catch (const std::exception& e) {
     return failure(Error(Error::Kind::Runtime, input, e.what()));
@@ -56,22 +59,31 @@ void guarded(const JobHooks& hooks, const std::function<void()>& write) {
 
 // One view: render, then write every format (and the stamp last, so a stamp
 // never vouches for an output that was not written).
-ViewResult runView(const PreparedModel& model, const ViewJob& view, RenderParams params, const OutputParams& output,
-                   Logger* log, const JobHooks& hooks) {
+// Writes `drawing` to `path` once the path is known to stay inside job.outputRoot.
+void writeInside(const ModelJob& job, const Drawing& drawing, const std::string& path, const OutputParams& output) {
+  if (!job.outputRoot.empty()) prepareOutputPath(job.outputRoot, path);
+  writeDrawing(drawing, path, output);
+}
+
+ViewResult runView(const PreparedModel& model, const ModelJob& job, const ViewJob& view, RenderParams params,
+                   const OutputParams& output, Logger* log, const JobHooks& hooks) {
   params.camera.azimuthDeg = view.azimuthDeg;
   params.camera.elevationDeg = view.elevationDeg;
   FrameCallback onFrame;
   if (hooks.writeFrames && params.frames > 0)
     onFrame = [&](int step, const Drawing& d) {
       guarded(hooks, [&] {
-        for (const std::string& out : view.outputs) writeDrawing(d, framePath(out, step), output);
+        for (const std::string& out : view.outputs) writeInside(job, d, framePath(out, step), output);
       });
     };
   RenderResult rendered = renderView(model, params, log, onFrame);
   if (hooks.onStage) hooks.onStage("write");
   guarded(hooks, [&] {
-    for (const std::string& out : view.outputs) writeDrawing(rendered.drawing, out, output);
-    if (!view.stampPath.empty()) writeFileAtomic(view.stampPath, view.stamp + "\n");
+    for (const std::string& out : view.outputs) writeInside(job, rendered.drawing, out, output);
+    if (!view.stampPath.empty()) {
+      if (!job.outputRoot.empty()) prepareOutputPath(job.outputRoot, view.stampPath);
+      writeFileAtomic(view.stampPath, view.stamp + "\n");
+    }
   });
   ViewResult r;
   r.status = JobStatus::Ok;
@@ -93,42 +105,41 @@ const char* statusName(JobStatus status) {
 
 std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
                                     bool skipExisting, Logger* log, const JobHooks& hooks) {
-  std::vector<ViewResult> results(job.views.size());
-  std::vector<bool> todo(job.views.size(), true);
-  bool any = false;
+  RenderParams viewParams = params;
+  viewParams.title = fs::path(job.input).filename().string();
+  std::vector<ViewResult> results;
+  auto finish = [&](ViewResult r) {
+    if (hooks.onViewDone) hooks.onViewDone(results.size(), r);
+    results.push_back(std::move(r));
+  };
+  std::optional<PreparedModel> model;  // the shared part: mesh, index, seeding (once, when needed)
+  std::optional<ViewResult> prepareFailed;
   for (size_t v = 0; v < job.views.size(); ++v) {
-    if (skipExisting && upToDate(job.views[v])) {
-      results[v].status = JobStatus::Skipped;
-      todo[v] = false;
+    const ViewJob& view = job.views[v];
+    if (skipExisting && upToDate(view)) {
+      ViewResult skipped;
+      skipped.status = JobStatus::Skipped;
+      finish(std::move(skipped));
+      continue;
     }
-    any = any || todo[v];
-  }
-  if (!any) return results;
-
-  // The shared part: mesh, index, seeding
-  if (hooks.onStage) hooks.onStage("load");
-  std::optional<PreparedModel> model;
-  try {
-    model.emplace(prepareModel(job.input, params, log));
-  } catch (...) {
-    ViewResult failed = failureOf(std::current_exception(), job.input);
-    for (size_t v = 0; v < job.views.size(); ++v)
-      if (todo[v]) results[v] = failed;
-    return results;
-  }
-
-  // Each view on its own copy of the seeded particles
-  for (size_t v = 0; v < job.views.size(); ++v) {
-    if (!todo[v]) continue;
-    if (hooks.cancelled && hooks.cancelled()) {
-      results.resize(v);
-      break;
+    if (hooks.cancelled && hooks.cancelled()) break;
+    if (!model && !prepareFailed) {
+      if (hooks.onStage) hooks.onStage("load");
+      try {
+        model.emplace(prepareModel(job.input, viewParams, log));
+      } catch (...) {
+        prepareFailed = failureOf(std::current_exception(), job.input);
+      }
+    }
+    if (prepareFailed) {
+      finish(*prepareFailed);
+      continue;
     }
     if (hooks.onStage) hooks.onStage("view " + std::to_string(v + 1) + "/" + std::to_string(job.views.size()));
     try {
-      results[v] = runView(*model, job.views[v], params, output, log, hooks);
+      finish(runView(*model, job, view, viewParams, output, log, hooks));
     } catch (...) {
-      results[v] = failureOf(std::current_exception(), job.input);
+      finish(failureOf(std::current_exception(), job.input));
     }
   }
   return results;

@@ -223,6 +223,8 @@ Json inputJson(const TriangleSoup& soup, const LoadReport& r) {
 
 }  // namespace
 
+void validateParams(const RenderParams& params) { validate(params); }
+
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
   if (params.threads > 0) omp_set_num_threads(params.threads);

@@ -26,6 +26,7 @@ struct ViewJob {
 struct ModelJob {
   std::string input;           // model file
   std::vector<ViewJob> views;  // at least one
+  std::string outputRoot;      // non-empty: every file is written below it (prepareOutputPath)
 };
 
 enum class JobStatus { Ok, Failed, Skipped };
@@ -47,13 +48,16 @@ struct JobHooks {
   // Every file write runs inside guardWrite(write); a caller that must stop writes
   // (a shutdown) holds them here. Default: the write runs at once.
   std::function<void(const std::function<void()>& write)> guardWrite;
+  // Each view's result as soon as it is known, in view order.
+  std::function<void(size_t view, const ViewResult& result)> onViewDone;
   // With params.frames > 0: also write the drawing every `frames` solver steps
   // beside each output (out.svg -> out-0010.svg).
   bool writeFrames = true;
 };
 
-// Renders and writes every view of `job`. Returns one result per view started, in
-// order (fewer than job.views.size() only when cancelled). With skipExisting, a view
+// Renders and writes every view of `job` (the drawing's title: the input's file
+// name). Returns one result per view, in order (fewer than job.views.size() only
+// when cancelled). With skipExisting, a view
 // whose outputs all exist and whose stamp file holds job's stamp is Skipped without
 // any work (and a job whose views are all skipped loads nothing). A failure while
 // preparing fails every view with the same error; a failing view does not stop the
