@@ -5,8 +5,13 @@
 #   scripts/bench.sh pipeline [build-dir] [scripts/bench_pipeline.py args, e.g. --rows cow --bin OLD/hatch]
 # builds hatch and times the whole command over a size ladder (models subdivided into
 # build-dir/ladder), one thread and two, medians of REPS (default 3).
+#   scripts/bench.sh batch [build-dir]: a batch against a shell loop of single runs (bench_batch.sh)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+if [ "${1:-}" = batch ]; then
+  shift
+  exec "$root/scripts/bench_batch.sh" "$@"
+fi
 if [ "${1:-}" = pipeline ]; then
   shift
   build="${1:-$root/build-bench}"

@@ -9,7 +9,7 @@ packages=(
   libcairo2-dev libcli11-dev libfast-float-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev
-  librsvg2-bin poppler-utils libxml2-utils
+  parallel librsvg2-bin poppler-utils libxml2-utils
 )
 
 missing=()
