@@ -12,6 +12,7 @@ cmake --build "$build" --target hatch -j2 >/dev/null
 hatch="$build/hatch"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+mkdir -p "$tmp/loop" "$tmp/views"  # single runs write into existing folders only
 mapfile -t models < <(find "$data" -maxdepth 1 -type f \( -iname '*.obj' -o -iname '*.ply' -o -iname '*.stl' \
   -o -iname '*.off' \) | LC_ALL=C sort)
 now() { date +%s.%N; }
