@@ -78,8 +78,7 @@ int main(int argc, char** argv) {
   try {
     opt.plotterDirs = plotterDirs();
     hatch::RenderParams params = toRenderParams(opt);
-    params.description = recordedCommandLine(argc, argv);
-    if (batch) return runBatch(opt, params, params.description, log);
+    if (batch) return runBatch(opt, params, recordedCommandLine(argc, argv), log);
     return runSingle(opt, model, params, log);
   } catch (const hatch::Error& e) {
     std::cerr << "hatch: " << e.what() << "\n";

@@ -46,7 +46,6 @@ struct RenderParams {
   std::optional<PlotterProfile> plotter;  // set: --stats gets the "plot" estimate (plot/plot_time.h)
   double splitInkMm = 0;             // > 0: each layer cut into parts of at most this much ink, mm
   std::string title;                 // written into the drawing (model name)
-  std::string description;           // written into the drawing (command line)
 };
 
 struct RenderResult {
@@ -70,6 +69,7 @@ struct PreparedModel {
   Json stats = Json::object();    // the --stats members "model", "input", "particles"
   Json seconds = Json::object();  // wall seconds of "load", "index", "seed"
   Json cpuSeconds = Json::object();  // the same stages' process CPU seconds (all threads)
+  std::uint64_t contentHash = 0;  // fnv1a64 of the model file's bytes (provenance)
 };
 
 // Loads `modelPath`, indexes it and seeds particles with params.seed (params.camera,
@@ -80,7 +80,8 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
 // seeded particles run through the field. `model` is only read: any number of views
 // may be rendered from it, one after another or on several threads.
 // `onFrame(step, drawing)` receives the drawing after every `params.frames` solver
-// steps when frames > 0. The stats are the model's followed by the view's.
+// steps when frames > 0. The stats are the model's followed by the view's. The drawing's
+// description is provenance() of the model and params (render/provenance.h).
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log = nullptr,
                         const FrameCallback& onFrame = {});
 

@@ -15,6 +15,7 @@
 
 #include "hatch/core/error.h"
 #include "hash.h"
+#include "hatch/core/hash.h"
 #include "scan.h"
 
 namespace hatch {
@@ -171,12 +172,15 @@ TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadPar
   requireRegularFile(path);
   const MeshFormat format = formatOf(path);
   detail::Scan info;
+  std::uint64_t contentHash = 0;
   {
     const MappedFile file(path);
+    contentHash = fnv1a64(file.bytes());
     info = scan(path, format, file.bytes());
   }
   if (info.faces == 0) failInput(path, "no faces");
   LoadReport r;
+  r.contentHash = contentHash;
   r.verticesRead = info.positions.size();
   r.facesRead = info.faces;
   TriangleSoup soup;

@@ -18,6 +18,7 @@
 #include "hatch/mesh/weld.h"
 #include "hatch/plot/plot_time.h"
 #include "hatch/plot/split_ink.h"
+#include "hatch/render/provenance.h"
 #include "hatch/view/depth_buffer.h"
 
 namespace hatch {
@@ -96,6 +97,7 @@ struct Scene {
   DepthBuffer depth;
   const TriangleIndex& surface;
   Layer outline;
+  std::string provenance;  // the drawing's description: model name and hash, params
 };
 
 Json pathJson(const PathStats& s) {
@@ -113,7 +115,7 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
   drawing.height = p.page.height;
   drawing.unit = p.page.unit;
   drawing.title = p.title;
-  drawing.description = p.description;
+  drawing.description = scene.provenance;
   PathParams paths;
   paths.minLength = p.minStroke * unitsPerMm(p.page);
   paths.mergeTolerance = 0.05 * unitsPerMm(p.page);
@@ -249,7 +251,7 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
   stats["particles"] = particles.size();
   timer.lap("seed");
   return PreparedModel{modelPath,          std::move(soup),  std::move(surface),
-                       std::move(particles), std::move(stats), timer.seconds(), timer.cpuSeconds()};
+                       std::move(particles), std::move(stats), timer.seconds(), timer.cpuSeconds(), loaded.contentHash};
 }
 
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
@@ -267,7 +269,9 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   OutlineParams op = params.outline;
   op.width = params.illustration.penWidth * unitsPerMm(params.page);
   Layer outline = drawOutline(model.soup, camera, depth, op);
-  Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline)};
+  const std::string modelName = std::filesystem::path(model.path).filename().string();
+  Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline),
+              provenance(modelName, model.contentHash, params)};
   timer.lap("view");
 
   // Run SPH (or a baseline field) on a copy of the seeded particles

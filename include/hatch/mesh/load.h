@@ -16,6 +16,7 @@
 // (the same three indices as an earlier triangle, in any order or winding);
 // unreferenced vertices stay.
 
+#include <cstdint>
 #include <string>
 
 #include <Eigen/Geometry>  // cross(): users of loaded soups (and tests/support) need it
@@ -30,6 +31,7 @@ struct LoadReport {
   size_t polygonsTriangulated = 0;
   size_t degenerateDropped = 0; // zero-area or repeated-index triangles
   size_t duplicateDropped = 0;  // same three vertices as an earlier triangle (any order/winding)
+  std::uint64_t contentHash = 0;  // fnv1a64 (core/hash.h) of the file's bytes, for provenance
 };
 
 struct LoadParams {
