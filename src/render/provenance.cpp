@@ -109,9 +109,10 @@ void addOutlineAndLayers(Tokens& t, const RenderParams& p) {
   t.add("outline.width", o.width);
   t.add("outline.sampleStep", o.sampleStep);
   t.add("outline.depthTolerance", o.depthTolerance ? Tokens::number(*o.depthTolerance) : std::string("none"));
-  t.add("outline.creases", o.creases);
+  t.add("outline.smoothContours", o.smoothContours);
   t.add("outline.creaseAngle", o.creaseAngleDeg);
   t.add("minStroke", p.minStroke);
+  t.add("splitInkMm", p.splitInkMm);
   std::string layers;
   for (LayerRole r : p.layers) layers += (layers.empty() ? "" : ",") + std::string(layerName(r));
   t.add("layers", layers);
