@@ -7,15 +7,15 @@
 #include <filesystem>
 #include <regex>
 
+#include "cli_run.h"
 #include "mesh_suite.h"
-#include "run_command.h"
 
 namespace hatch {
 namespace {
 
 namespace fs = std::filesystem;
-using test::runHatch;
-using test::slurpFile;
+using test::hatch;
+using test::slurp;
 
 const char* kFast = " --particles 400 --steps 2";
 
@@ -27,9 +27,9 @@ std::string descOf(const std::string& svg) {
 // Renders `model` with `options` to `out` (created with its folder); returns the file's bytes.
 std::string render(const std::string& model, const std::string& options, const fs::path& out) {
   fs::create_directories(out.parent_path());
-  auto r = runHatch(model + " -o " + out.string() + " " + options + kFast, out.parent_path().string());
+  auto r = hatch(model + " -o " + out.string() + " " + options + kFast, out.parent_path().string());
   EXPECT_EQ(r.code, 0) << options << "\n" << r.err;
-  return slurpFile(out);
+  return slurp(out);
 }
 
 TEST(Provenance, SameBytesInAnyFolderAtAnyThreadCount) {
