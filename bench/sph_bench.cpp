@@ -21,6 +21,8 @@ namespace hatch::bench {
 
 namespace {
 
+using namespace hatch::detail;  // benchmarks of the SPH internals
+
 // The surface for n particles: more triangles for more particles (20k to 328k).
 int surfaceLevel(long n) { return n <= 20000 ? 5 : (n <= 300000 ? 6 : 7); }
 

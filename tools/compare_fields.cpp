@@ -45,11 +45,11 @@ double meanAngle(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 }
 
 using Tree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, hatch::PointCloud>, hatch::PointCloud, 3>;
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, hatch::detail::PointCloud>, hatch::detail::PointCloud, 3>;
 
 // Mean line angle between each particle's direction and its 6 nearest neighbours'.
 double smoothness(const std::vector<Vec3>& pos, const std::vector<Vec3>& dir) {
-  hatch::PointCloud cloud{pos};
+  hatch::detail::PointCloud cloud{pos};
   Tree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
   tree.buildIndex();
   double sum = 0;

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-namespace hatch {
+namespace hatch::detail {
 
 // Interleaves the low 21 bits of x with two zero bits between each.
 inline std::uint64_t spreadBits(std::uint64_t x) {
@@ -48,4 +48,4 @@ inline std::uint64_t hilbertKey(std::uint64_t ix, std::uint64_t iy, std::uint64_
   return spreadBits(x[2]) | spreadBits(x[1]) << 1 | spreadBits(x[0]) << 2;
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

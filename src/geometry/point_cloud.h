@@ -9,7 +9,7 @@
 
 #include "hatch/core/types.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 struct PointCloud {
   const std::vector<Vec3>& points;
@@ -19,4 +19,4 @@ struct PointCloud {
   bool kdtree_get_bbox(Box&) const { return false; }
 };
 
-}  // namespace hatch
+}  // namespace hatch::detail

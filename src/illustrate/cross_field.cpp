@@ -17,7 +17,7 @@ namespace hatch {
 namespace {
 
 using KdTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3, size_t>;
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, detail::PointCloud>, detail::PointCloud, 3, size_t>;
 
 constexpr int kMaxNeighbours = 64;
 
@@ -47,7 +47,7 @@ void tangentBasis(const Vec3& n, Vec3& e1, Vec3& e2) {
 
 struct CrossField::Impl {
   std::vector<Vec3> points;        // particle positions (Impl never moves: the cloud refers to them)
-  PointCloud cloud{points};
+  detail::PointCloud cloud{points};
   std::vector<Vec3> unitVelocity;  // v_tan / |v_tan|
   std::vector<Vec3> normal;        // unit n_T
   std::vector<Vec3> sphNormal;     // unit eq. (7), sign-aligned with n_T (only with NormalSource::Sph)

@@ -13,7 +13,7 @@
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/weld.h"
 
-namespace hatch {
+namespace hatch::detail {
 namespace {
 
 // d_test = kTestRatio x d_sep: Jobard & Lefer's suggested ratio, so a
@@ -75,7 +75,7 @@ class LineHatcher {
  private:
   LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
   bool allowed(const LineSample& s, const Pass& pass) const;
-  double dsepAt(const Pass& pass, const Tone& tone) const { return hatch::dsepAt(pass, tone, ctx_.params); }
+  double dsepAt(const Pass& pass, const Tone& tone) const { return detail::dsepAt(pass, tone, ctx_.params); }
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
   bool trySeed(const Vec2& xy, const Pass& pass);
@@ -273,9 +273,8 @@ void LineHatcher::run() {
   std::vector<Pass> passes;
   if (p.continuousTone) {
     // The shadows darken by both families together rather than by crowding the
-    // direction lines: at 0.5 x spacing at theta2 the lines merge and end often
-    // (measured on sphere, torus, spot in tests/illustrate: hatch coherence 0.58
-    // against 0.55 on spot, 0.72 against 0.74 on the sphere, equal or better tone Spearman).
+    // direction lines: at 0.5 x spacing at theta2 the lines merge and end often, which
+    // costs coherence without gaining tone (tests/illustrate, ContinuousToneVersusLevels).
     passes = {{"hatch", Follow::Direction, 0.55 * s, 1.5 * s, 0.45 * s, ToneLevel::Midtone, 0, &out_.hatch, false},
               {"cross", Follow::Cross, c, c, 0.6 * c, ToneLevel::Shadow, 1, &out_.cross, false}};
   } else {
@@ -299,4 +298,4 @@ void LineHatcher::run() {
 
 void traceHatchLines(const IllustrationContext& ctx, Illustration& out) { LineHatcher(ctx, out).run(); }
 
-}  // namespace hatch
+}  // namespace hatch::detail

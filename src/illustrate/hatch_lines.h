@@ -39,11 +39,11 @@
 #include "hatch/illustrate/illustrate.h"
 #include "strokes.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 // Appends to out.hatch, out.cross, out.silhouette; out.stats gets "lines"
 // (traced, kept, too_short per pass) and "samples_cut" (samples where a line stopped
 // because it became hidden or left the visible surface).
 void traceHatchLines(const IllustrationContext& ctx, Illustration& out);
 
-}  // namespace hatch
+}  // namespace hatch::detail

@@ -39,7 +39,7 @@ namespace {
 constexpr int kFieldNeighbours = 12;
 
 // Tone level of every particle that the view can see (the lines style's statistics).
-Json particleLevels(const IllustrationContext& ctx) {
+Json particleLevels(const detail::IllustrationContext& ctx) {
   const long n = static_cast<long>(ctx.particles.size());
   std::vector<int> level(static_cast<size_t>(n), -1);
 #pragma omp parallel for schedule(static)
@@ -76,16 +76,16 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   const bool smooth = params.style == StrokeStyle::Lines;
   const CrossField field(particles, surface, params.normals, kFieldNeighbours, smooth);
   const StrokeVisibility visibility(soup, camera, depth);
-  const IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
+  const detail::IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
   out.stats["depth_tolerance"] = visibility.baseTolerance();
 
   // Strokes in the chosen style.
   if (params.style == StrokeStyle::Paper) {
-    drawPaperStrokes(ctx, out);
+    detail::drawPaperStrokes(ctx, out);
   } else {
     out.stats["particles"] = particleLevels(ctx);
-    traceHatchLines(ctx, out);
+    detail::traceHatchLines(ctx, out);
   }
   Json strokes = Json::object();
   for (const Layer* l : {&out.hatch, &out.cross, &out.silhouette}) strokes[l->name] = l->strokes.size();

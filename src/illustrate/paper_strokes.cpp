@@ -9,7 +9,7 @@
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/tone.h"
 
-namespace hatch {
+namespace hatch::detail {
 namespace {
 
 struct Segment {
@@ -96,4 +96,4 @@ void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out) {
   out.stats["samples_cut"] = cut;
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

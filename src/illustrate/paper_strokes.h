@@ -13,11 +13,11 @@
 #include "hatch/illustrate/illustrate.h"
 #include "strokes.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 // Fills out.hatch, out.cross, out.silhouette (appending) and out.stats
 // ("particles": per-level counts, "hidden", "undefined_field"; "samples_cut").
 // Particles are visited in index order; the result does not depend on threads.
 void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out);
 
-}  // namespace hatch
+}  // namespace hatch::detail

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace hatch {
+namespace hatch::detail {
 
 std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset) {
   const size_t n = points.size();
@@ -64,4 +64,4 @@ void emitStroke(Layer& layer, const std::vector<Vec2>& points, bool thick, bool 
   }
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

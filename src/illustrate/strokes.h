@@ -11,7 +11,7 @@
 #include "hatch/illustrate/illustrate.h"
 #include "hatch/illustrate/stroke_visibility.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 struct IllustrationContext {
   const TriangleSoup& soup;
@@ -52,4 +52,4 @@ std::vector<double> taperedWidths(const std::vector<Vec2>& points, double width,
 void emitStroke(Layer& layer, const std::vector<Vec2>& points, bool thick, bool taper,
                 const IllustrationParams& params);
 
-}  // namespace hatch
+}  // namespace hatch::detail

@@ -19,7 +19,7 @@
 namespace hatch::detail {
 
 inline std::uint64_t mortonKey(std::int64_t ix, std::int64_t iy, std::int64_t iz) {
-  return hatch::mortonKey(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy),
+  return hatch::detail::mortonKey(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy),
                           static_cast<std::uint64_t>(iz));
 }
 

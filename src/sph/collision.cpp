@@ -11,7 +11,7 @@
 #include "geometry/triangle_index_access.h"
 #include "sph_internal.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 namespace {
 constexpr long kAhead = 8;  // particles (measured: 4 to 32 alike)
@@ -41,4 +41,4 @@ void collide(FluidState& s, SurfaceTracker& surface) {
   }
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

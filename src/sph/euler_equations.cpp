@@ -13,7 +13,7 @@
 #include "pair_terms_api.h"
 #include "sph_internal.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 void equationOfState(FluidState& s, double soundSpeed, double rho0) {
   const long n = static_cast<long>(s.size());
@@ -186,4 +186,4 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
   ws.weightsReady = false;
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

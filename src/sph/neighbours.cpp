@@ -21,11 +21,11 @@
 #include "geometry/point_cloud.h"
 #include "sph_internal.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 namespace {
 
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>, PointCloud, 3,
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, detail::PointCloud>, detail::PointCloud, 3,
                                                    std::uint32_t>;
 
 #if NANOFLANN_VERSION >= 0x150
@@ -278,7 +278,7 @@ std::vector<int> hilbertOrder(const std::vector<Vec3>& points) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec3 u = (points[i] - lo) / extent * 2097151.0;
-    keyed[i] = {hilbertKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
+    keyed[i] = {detail::hilbertKey(static_cast<std::uint64_t>(u.x()), static_cast<std::uint64_t>(u.y()),
                            static_cast<std::uint64_t>(u.z())),
                 static_cast<int>(i)};
   }
@@ -322,7 +322,7 @@ void findNeighbours(const std::vector<Vec3>& points, double radius, const std::v
   list.index.clear();
   list.block.clear();
   if (n == 0) return;
-  PointCloud cloud{points};
+  detail::PointCloud cloud{points};
   const KdTree tree(3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(kLeafSize));  // builds in the constructor
 
   // Query block by block; each block owns its workspace and output (kept from call to call).
@@ -355,4 +355,4 @@ NeighbourList findNeighbours(const std::vector<Vec3>& points, double radius, con
   return list;
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

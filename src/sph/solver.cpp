@@ -24,6 +24,8 @@
 
 namespace hatch {
 
+using namespace detail;  // the solver is the one client of the SPH internals (sph_internal.h)
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -12,9 +12,12 @@
 #include "hatch/sph/kernel.h"
 
 namespace hatch {
-
 class SurfaceTracker;
-namespace detail::pairs { struct PairLoops; }
+}  // namespace hatch::detail
+
+namespace hatch::detail {
+
+namespace pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
@@ -116,4 +119,4 @@ void collide(FluidState& s, SurfaceTracker& surface);
 // Eq. (7): n_i = sum_j grad_i W(x_ij) m_j / rho_j (full 3D gradient, 1/length).
 void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, std::vector<Vec3>& out);
 
-}  // namespace hatch
+}  // namespace hatch::detail

@@ -5,7 +5,7 @@
 
 #include "sph_internal.h"
 
-namespace hatch {
+namespace hatch::detail {
 
 void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, std::vector<Vec3>& out) {
   const long n = static_cast<long>(s.size());
@@ -24,4 +24,4 @@ void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kerne
   }
 }
 
-}  // namespace hatch
+}  // namespace hatch::detail

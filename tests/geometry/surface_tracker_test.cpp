@@ -172,7 +172,7 @@ TEST(HilbertKey, ConsecutiveKeysAreNeighbouringCells) {
   std::vector<std::pair<std::uint64_t, std::array<int, 3>>> cells;
   for (int x = 0; x < kSide; ++x)
     for (int y = 0; y < kSide; ++y)
-      for (int z = 0; z < kSide; ++z) cells.push_back({hatch::hilbertKey(x, y, z), {x, y, z}});
+      for (int z = 0; z < kSide; ++z) cells.push_back({hatch::detail::hilbertKey(x, y, z), {x, y, z}});
   std::sort(cells.begin(), cells.end());
   for (size_t k = 1; k < cells.size(); ++k) {
     ASSERT_NE(cells[k].first, cells[k - 1].first) << "two cells share a key";

@@ -284,7 +284,7 @@ TEST(TriangleIndex, ThroughputOn300kTriangles) {
   // The solver's pattern: particles in a space-filling-curve order (seed's output order).
   auto key = [&](const Vec3& p) {
     const Vec3 q = (p + Vec3::Constant(1.01)) * (2097151.0 / 2.02);
-    return mortonKey(std::uint64_t(q.x()), std::uint64_t(q.y()), std::uint64_t(q.z()));
+    return detail::mortonKey(std::uint64_t(q.x()), std::uint64_t(q.y()), std::uint64_t(q.z()));
   };
   std::vector<Vec3> ordered = near;
   std::sort(ordered.begin(), ordered.end(), [&](const Vec3& a, const Vec3& b) { return key(a) < key(b); });

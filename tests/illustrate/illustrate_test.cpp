@@ -283,7 +283,7 @@ TEST(Illustrate, ThickPassesAndTaper) {
   long tapered = 0;
   for (const Stroke& s : ill.hatch.strokes)
     tapered +=
-        std::abs(s.widths.front() - kTaperMin * pen) < 1e-9 || std::abs(s.widths.back() - kTaperMin * pen) < 1e-9;
+        std::abs(s.widths.front() - detail::kTaperMin * pen) < 1e-9 || std::abs(s.widths.back() - detail::kTaperMin * pen) < 1e-9;
   EXPECT_GT(tapered, static_cast<long>(ill.hatch.strokes.size() * 3 / 4));
   p.silhouettePasses = 1;
   const Illustration one = illustrateScene(scene, p);

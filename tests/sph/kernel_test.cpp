@@ -17,6 +17,7 @@
 #include "support/mesh_suite.h"
 
 using namespace hatch;
+using namespace hatch::detail;  // white-box tests of the SPH internals
 namespace pairs = hatch::detail::pairs;
 
 namespace {

@@ -16,6 +16,7 @@
 #include "support/mesh_suite.h"
 
 using namespace hatch;
+using namespace hatch::detail;  // white-box tests of the neighbour search
 
 namespace {
 
