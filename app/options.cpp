@@ -155,6 +155,11 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--segment-length", i.segmentLength, "Segment length, mm (paper style)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--tone", o.tone,
+                 "Spacing of the lines style: continuous (follows the tone) or levels (the paper's steps: "
+                 "spacing, spacing / 2 in shadows)")
+      ->check(CLI::IsMember({"continuous", "levels"}))
+      ->capture_default_str();
   app.add_option("--min-line", i.minLength, "Shortest hatching line, mm (lines style)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -242,6 +247,7 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   p.field = o.field == "projected" ? hatch::FieldSource::Projected
             : o.field == "curvature" ? hatch::FieldSource::Curvature : hatch::FieldSource::Sph;
   p.illustration.style = o.style == "paper" ? hatch::StrokeStyle::Paper : hatch::StrokeStyle::Lines;
+  p.illustration.continuousTone = o.tone == "continuous";
   p.illustration.normals = o.normals == "sph" ? hatch::NormalSource::Sph : hatch::NormalSource::Triangle;
   p.layers = parseLayers(o.layers);
   return p;

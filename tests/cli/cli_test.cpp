@@ -34,7 +34,7 @@ TEST(Cli, HelpDocumentsOptionsWithDefaults) {
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"--view", "--up", "--eye", "--fov", "--ortho", "--size", "--dpi", "--threads", "--stats",
                           "--camera-out", "--particles", "--steps", "--dt", "--kernel", "--field", "--theta1",
-                          "--style", "--layers", "--min-stroke", "--frames", "--light"})
+                          "--style", "--tone", "--layers", "--min-stroke", "--frames", "--light"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("30,20"), std::string::npos);
   EXPECT_EQ(hatch("--version", dir).code, 0);
@@ -147,6 +147,22 @@ TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
   EXPECT_EQ(one.out.front(), '{');
   for (const char* key : {"\"input\"", "\"particles\"", "\"layers\"", "\"ink\"", "\"travel\"", "\"seconds\""})
     EXPECT_NE(one.out.find(key), std::string::npos) << key;
+}
+
+// --tone levels draws the paper's steps: a second direction pass at half the spacing
+// in shadows (hatch_shadow), which the continuous default does not have.
+TEST(Cli, ToneLevelsAddsTheShadowPassAndIsRecorded) {
+  std::string dir = test::tempDir("cli");
+  std::string model = test::dataPath("spot.obj");
+  CliRun levels = hatch(model + " -o " + dir + "/l.svg --tone levels --stats" + kFast, dir);
+  CliRun continuous = hatch(model + " -o " + dir + "/c.svg --stats" + kFast, dir);
+  ASSERT_EQ(levels.code, 0) << levels.err;
+  ASSERT_EQ(continuous.code, 0) << continuous.err;
+  EXPECT_NE(levels.out.find("\"hatch_shadow\""), std::string::npos);
+  EXPECT_EQ(continuous.out.find("\"hatch_shadow\""), std::string::npos);
+  EXPECT_NE(slurp(dir + "/l.svg"), slurp(dir + "/c.svg"));
+  EXPECT_EQ(hatch(model + " -o " + dir + "/x.svg --tone stepped", dir).code, 2);
+  EXPECT_FALSE(fs::exists(dir + "/x.svg"));
 }
 
 TEST(Cli, WritesPdfPngAndFrames) {

@@ -43,10 +43,10 @@ struct IllustrationParams {
   bool continuousTone = true;     // d_sep follows the tone: 1 / d_sep linear in the tone cosine from
                                   // 1.5 x spacing at theta1 to 0.55 x spacing at theta2 and 0.45 x at 0,
                                   // cross lines from crossSpacing at theta2 to 0.6 x at 0 (hatch_lines.h)
-                                  // (false: the paper's steps, spacing then spacing / 2)
-  double minLength = 3.0;         // no line shorter than this: shorter lengths leave many fragments
-                                  // between converging lines (spot hatch coherence 0.527 at 1.5, 0.545
-                                  // at 3, same tone Spearman); 5 costs small features their tone
+                                  // (false, --tone levels: the paper's steps, spacing then spacing / 2)
+  double minLength = 3.0;         // no line shorter than this: shorter ones leave fragments between
+                                  // converging lines (lower coherence, same tone); 5 costs small
+                                  // features their tone
   double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
 };
 
