@@ -46,7 +46,8 @@ add_library(hatch_all INTERFACE)
 target_link_libraries(hatch_all INTERFACE hatch_render hatch_batch)
 add_library(hatch::hatch ALIAS hatch_all)
 
-add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp app/batch_cli.cpp app/progress.cpp)
+add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp app/batch_cli.cpp app/progress.cpp
+  app/config.cpp)
 target_link_libraries(hatch PRIVATE hatch::hatch CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}"
   HATCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
@@ -64,5 +65,8 @@ add_executable(compare_fields tools/compare_fields.cpp)
 target_include_directories(compare_fields PRIVATE ${PROJECT_SOURCE_DIR}/src)  # geometry/point_cloud.h
 target_link_libraries(compare_fields PRIVATE hatch::hatch nanoflann::nanoflann)
 
-# Plotter profiles (--plotter NAME): P/share/hatch/plotters, found from P/bin/hatch.
-install(DIRECTORY data/plotters DESTINATION share/hatch)
+# cmake --install build --prefix P: P/bin/hatch, and the plotter profiles (--plotter NAME)
+# and presets (--config NAME) in P/share/hatch/{plotters,presets}, found from P/bin/hatch
+# (app/main.cpp: dataDirs), so the two paths stay literal.
+install(TARGETS hatch RUNTIME DESTINATION bin)
+install(DIRECTORY data/plotters data/presets DESTINATION share/hatch FILES_MATCHING PATTERN "*.toml")

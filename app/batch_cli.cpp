@@ -11,6 +11,7 @@
 
 #include "hatch/batch/runner.h"
 #include "hatch/core/error.h"
+#include "hatch/render/provenance.h"
 
 namespace {
 
@@ -74,6 +75,13 @@ std::vector<hatch::ModelJob> planJobs(const CliOptions& opt, const hatch::Render
   return jobs;
 }
 
+// What a stamp records of the options: every drawing-deciding parameter (however it
+// was given: command line, --config, default) and the writers' own options.
+std::string effectiveOptions(const CliOptions& opt, const hatch::RenderParams& params) {
+  return hatch::canonicalParams(params) + " dpi=" + std::to_string(opt.dpi) +
+         " previewTravel=" + (opt.previewTravel ? "true" : "false");
+}
+
 struct Tally {
   int ok = 0, failed = 0, skipped = 0;
   std::vector<std::string> failedInputs;
@@ -134,11 +142,10 @@ bool isFolderOutput(const std::string& output) {
   return !output.empty() && (output.back() == '/' || fs::is_directory(output));
 }
 
-int runBatch(const CliOptions& opt, const hatch::RenderParams& params, const std::string& optionsText,
-             Console& console) {
+int runBatch(const CliOptions& opt, const hatch::RenderParams& params, Console& console) {
   bool folder = isFolderOutput(opt.output);
   hatch::validateParams(params);
-  auto jobs = planJobs(opt, params, optionsText, folder);
+  auto jobs = planJobs(opt, params, effectiveOptions(opt, params), folder);
   if (folder) fs::create_directories(opt.output);
   hatch::OutputParams out = outputParams(opt);
   int workers = opt.batch.jobs > 0 ? opt.batch.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -15,5 +15,4 @@ bool isFolderOutput(const std::string& output);
 
 // Runs the batch; returns the exit code (0 all rendered or skipped, 1 anything
 // failed, 2 bad usage found before any work, 130/143 interrupted).
-int runBatch(const CliOptions& opt, const hatch::RenderParams& params, const std::string& optionsText,
-             Console& console);
+int runBatch(const CliOptions& opt, const hatch::RenderParams& params, Console& console);

@@ -37,13 +37,18 @@ void defineBatchOptions(CLI::App& app, BatchCli& o) {
   app.add_option("--format", o.formats,
                  "Formats to write from one drawing, comma-separated: svg, hpgl, pdf, png (default: the extension of -o; "
                  "svg for a folder)");
-  app.add_option("--views", o.views, "Several views AZ,EL;AZ,EL;... in degrees (outputs NAME-azAAA-elEE.EXT)");
-  app.add_option("--turntable", o.turntable, "K views at azimuths evenly spaced from --view's, at its elevation")
+  app.add_option("--views", o.views,
+                 "Several views AZ,EL;AZ,EL;... in degrees (outputs NAME-azAAA-elEE.EXT; default: the one --view)");
+  app.add_option("--turntable", o.turntable,
+                 "K views at azimuths evenly spaced from --view's, at its elevation (count; default: off)")
       ->check(CLI::PositiveNumber);
   app.add_option("-j,--jobs", o.jobs, "Models rendered at once in a batch (0: all cores; above 1 each uses one thread)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
-  app.add_option("--shard", o.shard, "Render only the K-th of N slices K/N (1-based) of the sorted work list");
-  app.add_option("--report", o.report, "Write a JSON record per model and view (input, outputs, status, error, stats)");
+  app.add_option("--shard", o.shard,
+                 "Render only the K-th of N slices K/N (1-based) of the sorted work list (default: 1/1, all)");
+  app.add_option("--report", o.report,
+                 "Write a JSON record per model and view (input, outputs, status, error, stats) to this file "
+                 "(default: none)");
   app.add_flag("--skip-existing", o.skipExisting,
                "Skip a view whose outputs exist and were made from the same input and options");
   app.add_flag("-q,--quiet", o.quiet, "No progress line on stderr");
@@ -82,22 +87,4 @@ std::vector<std::string> outputPaths(const std::string& stem, const std::string&
   }
   if (paths.empty()) hatch::usageError("--format: name at least one format");
   return paths;
-}
-
-std::string recordedCommandLine(int argc, char** argv) {
-  const std::vector<std::string> flags = {"--skip-existing", "--quiet", "-q"};
-  const std::vector<std::string> valued = {"-j", "--jobs", "--shard", "--report"};
-  std::string line = "hatch";
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    std::string name = arg.substr(0, arg.find('='));
-    if (std::find(flags.begin(), flags.end(), arg) != flags.end()) continue;
-    if (std::find(valued.begin(), valued.end(), name) != valued.end()) {
-      if (name == arg) ++i;  // the value follows
-      continue;
-    }
-    if (arg.size() > 2 && arg.compare(0, 2, "-j") == 0 && arg[2] != '-') continue;  // -j4
-    line += " " + arg;
-  }
-  return line;
 }

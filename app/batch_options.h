@@ -36,8 +36,3 @@ std::string outputStem(const std::string& output);
 // Throws hatch::Error(Usage) on an unknown or repeated format.
 std::vector<std::string> outputPaths(const std::string& stem, const std::string& suffix, const std::string& formats,
                                      const std::string& defaultExtension);
-
-// The command line, for the drawing's description, without the options that only
-// schedule the work (-j, --shard, --report, --skip-existing, --quiet), so the
-// drawing does not depend on them.
-std::string recordedCommandLine(int argc, char** argv);

@@ -12,6 +12,7 @@
 #include "hatch/output/write.h"
 #include "hatch/render.h"
 #include "batch_cli.h"
+#include "config.h"
 #include "options.h"
 #include "progress.h"
 
@@ -19,14 +20,15 @@ namespace {
 
 constexpr int kExitOk = 0, kExitRuntime = 1, kExitUsage = 2;
 
-// Where --plotter NAME is looked up: the installed share directory next to the
-// binary (P/bin/hatch -> P/share/hatch/plotters), then the source tree's data/plotters.
-std::vector<std::string> plotterDirs() {
+// Where --plotter NAME and --config NAME are looked up (kind: "plotters" or "presets"):
+// the installed share directory next to the binary (P/bin/hatch -> P/share/hatch/KIND),
+// then the source tree's data/KIND (for a binary run from its build folder).
+std::vector<std::string> dataDirs(const char* kind) {
   std::vector<std::string> dirs;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "hatch" / "plotters").string());
-  dirs.push_back(std::string(HATCH_SOURCE_DATA_DIR) + "/plotters");
+  if (!ec) dirs.push_back((exe.parent_path().parent_path() / "share" / "hatch" / kind).string());
+  dirs.push_back(std::string(HATCH_SOURCE_DATA_DIR) + "/" + kind);
   return dirs;
 }
 
@@ -58,8 +60,16 @@ int main(int argc, char** argv) {
   CliOptions opt;
   CLI::App app{"hatch: pen-and-ink hatching of 3D triangle models (SVG for plotters, PDF, PNG)"};
   defineOptions(app, opt);
+  ConfigCli config;
+  config.presetDirs = dataDirs("presets");
+  defineConfigOptions(app, config);
   try {
     app.parse(argc, argv);
+    if (!config.print && (opt.inputs.empty() || opt.output.empty()))
+      throw CLI::RequiredError("a model (or folder) and -o");
+  } catch (const CLI::ConfigError& e) {
+    std::cerr << "hatch: " << configErrorMessage(e.what(), config.file) << " (see hatch --help)\n";
+    return kExitUsage;
   } catch (const CLI::CallForHelp&) {
     std::cout << app.help();
     return kExitOk;
@@ -67,18 +77,24 @@ int main(int argc, char** argv) {
     std::cout << e.what() << "\n";
     return kExitOk;
   } catch (const CLI::ParseError& e) {
-    std::cerr << "hatch: " << e.what() << " (see hatch --help)\n";
+    std::cerr << "hatch: " << parseErrorMessage(e.what(), config.file, argc, argv) << " (see hatch --help)\n";
     return kExitUsage;
   }
   const BatchCli& b = opt.batch;
-  bool batch = isFolderOutput(opt.output) || opt.inputs.size() > 1 || std::filesystem::is_directory(opt.inputs[0]) ||
-               !b.views.empty() || b.turntable > 0 || !b.report.empty() || !b.shard.empty() || b.skipExisting;
+  bool batch = isFolderOutput(opt.output) || opt.inputs.size() > 1 ||
+               (!opt.inputs.empty() && std::filesystem::is_directory(opt.inputs[0])) || !b.views.empty() ||
+               b.turntable > 0 || !b.report.empty() || !b.shard.empty() || b.skipExisting;
   Console log(opt.verbose, !b.quiet);
   std::string model = opt.inputs.empty() ? "" : opt.inputs.front();
   try {
-    opt.plotterDirs = plotterDirs();
+    opt.plotterDirs = dataDirs("plotters");
     hatch::RenderParams params = toRenderParams(opt);
-    if (batch) return runBatch(opt, params, recordedCommandLine(argc, argv), log);
+    if (config.print) {
+      hatch::validateParams(params);
+      std::cout << effectiveConfig(app);
+      return kExitOk;
+    }
+    if (batch) return runBatch(opt, params, log);
     return runSingle(opt, model, params, log);
   } catch (const hatch::Error& e) {
     std::cerr << "hatch: " << e.what() << "\n";

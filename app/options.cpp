@@ -70,7 +70,7 @@ void defineCameraOptions(CLI::App& app, CliOptions& o) {
          "Camera direction AZ,EL in degrees: azimuth about the up axis from +Z toward +X, elevation above the horizon")
       ->capture_default_str();
   app.add_option("--up", o.up, "Model up axis")->check(CLI::IsMember({"y", "z"}))->capture_default_str();
-  app.add_option("--eye", o.eye, "Eye position X,Y,Z in model coordinates (overrides --view)");
+  app.add_option("--eye", o.eye, "Eye position X,Y,Z in model coordinates (overrides --view; default: none)");
   app.add_option("--target", o.target, "Look-at point X,Y,Z in model coordinates (default: bounding-box centre)");
   app.add_option("--fov", c.fovDeg, "Vertical field of view, degrees (perspective)")->capture_default_str();
   app.add_flag("--ortho", c.orthographic, "Orthographic projection instead of perspective");
@@ -79,13 +79,13 @@ void defineCameraOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--size", o.size, "Page size W,H with unit mm, in or px")->capture_default_str();
   app.add_option("--dpi", o.dpi, "PNG resolution, dots per inch")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--camera-out", o.cameraOut,
-                 "Write the exact camera (view and projection matrices) as JSON to this file");
+                 "Write the exact camera (view and projection matrices) as JSON to this file (default: none)");
 }
 
 void defineSolverOptions(CLI::App& app, CliOptions& o) {
   auto& s = o.params.seed;
   auto& p = o.params.sph;
-  app.add_option("--particles", s.particles, "Target particle count")
+  app.add_option("--particles", s.particles, "Target particle count (particles)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--levels", s.levels, "Force this many Loop subdivision levels (negative: from --particles)")
@@ -94,22 +94,26 @@ void defineSolverOptions(CLI::App& app, CliOptions& o) {
                  "Particle seeding: uniform (Loop + Poisson-disk thinning) or loop (the paper's refined vertices)")
       ->check(CLI::IsMember({"uniform", "loop"}))
       ->capture_default_str();
-  app.add_option("--seed", s.seed, "Random seed for the seeding")->capture_default_str();
+  app.add_option("--seed", s.seed, "Random seed for the seeding (an integer)")->capture_default_str();
   app.add_option("--field", o.field,
                  "Direction field: sph (the fluid), projected (gravity projected on the surface), curvature (principal "
                  "directions)")
       ->check(CLI::IsMember({"sph", "projected", "curvature"}))
       ->capture_default_str();
-  app.add_option("--steps", p.steps, "SPH solver steps")->check(CLI::NonNegativeNumber)->capture_default_str();
+  app.add_option("--steps", p.steps, "SPH solver steps (count)")->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--dt", p.dt, "Time step, seconds (negative: CFL limit 0.25 h / c)")->capture_default_str();
   app.add_option("--sound-speed", p.soundSpeed,
                  "Speed of sound c, model units per second (negative: 10 x the expected speed)")
       ->capture_default_str();
-  app.add_option("--rho0", p.rho0, "Reference density")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--rho0", p.rho0, "Reference density rho0, mass per unit surface area (masses are rho0 x area)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--smoothing", p.smoothing, "Smoothing length h as a multiple of the particle spacing")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--xsph", p.xsph, "XSPH epsilon")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--xsph", p.xsph, "XSPH epsilon, dimensionless in [0, 1] (0: no velocity smoothing)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--gravity", p.gravity,
                  "Gravity magnitude, bounding-box diagonals per second squared (direction: the view)")
       ->check(CLI::NonNegativeNumber)
@@ -117,7 +121,8 @@ void defineSolverOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--kernel", o.kernel, "SPH kernel: m5 (Morris quartic spline) or liu (Liu's quartic)")
       ->check(CLI::IsMember({"m5", "liu"}))
       ->capture_default_str();
-  app.add_option("--frames", o.params.frames, "Also write the drawing after every K solver steps (OUT-0010.svg, ...)")
+  app.add_option("--frames", o.params.frames,
+                 "Also write the drawing after every K solver steps (OUT-0010.svg, ...; 0: none)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--threads", o.params.threads,
@@ -137,15 +142,19 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
       ->capture_default_str();
   app.add_option("--light", o.light,
                  "Light direction X,Y,Z toward the scene, model coordinates (default: along the view)");
-  app.add_option("--theta1", i.theta1, "Tone threshold: d above it is a highlight (no ink)")->capture_default_str();
-  app.add_option("--theta2", i.theta2, "Tone threshold: d below it is a shadow (cross-hatching)")
+  app.add_option("--theta1", i.theta1,
+                 "Tone threshold on the cosine d = -<view, n> in [-1, 1]: above it a highlight (no ink)")
       ->capture_default_str();
-  app.add_option("--silhouette-band", i.silhouetteBand, "d below it is a silhouette (thick strokes)")
+  app.add_option("--theta2", i.theta2, "Tone threshold on the cosine d: below it a shadow (cross-hatching)")
+      ->capture_default_str();
+  app.add_option("--silhouette-band", i.silhouetteBand,
+                 "Cosine d below which the surface is a silhouette (thick strokes)")
       ->capture_default_str();
   app.add_option("--silhouette-width", i.silhouetteWidth, "Thick stroke width, mm (PDF/PNG)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--silhouette-passes", i.silhouettePasses, "Parallel offset passes of a thick stroke (SVG, plotter)")
+  app.add_option("--silhouette-passes", i.silhouettePasses,
+                 "Parallel offset passes of a thick stroke (SVG, plotter; count)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--pen-width", i.penWidth, "Pen width, mm")->check(CLI::PositiveNumber)->capture_default_str();
@@ -178,9 +187,9 @@ void definePlotterOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--plotter", o.plotter, "Plotter profile: a name (axidraw-v3, axidraw-a3, grbl) or a TOML file; "
                  "--stats then estimates the plot time (default axidraw-v3)");
   app.add_option("--paper", o.paper, "Page in mm: a4, a3, letter or WxHmm, optionally ,landscape; must fit the "
-                 "plotter's envelope")->excludes(app.get_option("--size"));
+                 "plotter's envelope (default: none, --size)")->excludes(app.get_option("--size"));
   app.add_option("--split-ink", o.splitInk, "Cut each pen's layer into consecutive parts drawing at most this much "
-                 "ink (50m, 10m, 500mm)");
+                 "ink, m or mm (50m, 10m, 500mm; default: no cut)");
   app.add_flag("--preview-travel", o.previewTravel, "PDF/PNG: draw the pen-up moves, thin and pink, over the strokes");
 }
 
@@ -212,10 +221,10 @@ hatch::PageParams pageFor(const CliOptions& o, const std::optional<hatch::Plotte
 }  // namespace
 
 void defineOptions(CLI::App& app, CliOptions& o) {
-  app.add_option("models", o.inputs, "Input models (OBJ, PLY, STL, OFF), or folders searched for them")->required();
+  app.add_option("models", o.inputs, "Input models (OBJ, PLY, STL, OFF), or folders searched for them (required)");
   app.add_option("-o,--output", o.output,
-                 "Output drawing: .svg, .hpgl (or .plt), .pdf or .png; or a folder (ending in /) for a batch")
-      ->required();
+                 "Output drawing: .svg, .hpgl (or .plt), .pdf or .png; or a folder (ending in /) for a batch "
+                 "(required)");
   app.add_flag("--stats", o.stats, "Print one JSON object of statistics on stdout after the run");
   app.add_flag("-v,--verbose", o.verbose, "Progress on stderr");
   app.set_version_flag("--version", std::string("hatch ") + HATCH_VERSION);

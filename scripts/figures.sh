@@ -58,3 +58,10 @@ for m in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply \
     render "gallery-$n-$style" "$m" --style "$style"
   done
 done
+
+# The presets (data/presets) on spot, each page scaled to 400 px wide for the README
+for p in figure8 plotter-a4 poster; do
+  "$hatch" "$root/data/spot.obj" -o "$fig/preset-$p.svg" --config "$p"
+  rsvg-convert -b white -w 400 -o "$fig/preset-$p.png" "$fig/preset-$p.svg"
+  echo "figures: $fig/preset-$p.png"
+done
