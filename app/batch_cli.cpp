@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "hatch/batch/runner.h"
@@ -78,8 +79,11 @@ std::vector<hatch::ModelJob> planJobs(const CliOptions& opt, const hatch::Render
 // What a stamp records of the options: every drawing-deciding parameter (however it
 // was given: command line, --config, default) and the writers' own options.
 std::string effectiveOptions(const CliOptions& opt, const hatch::RenderParams& params) {
-  return hatch::canonicalParams(params) + " dpi=" + std::to_string(opt.dpi) +
-         " previewTravel=" + (opt.previewTravel ? "true" : "false");
+  std::ostringstream text;
+  text.imbue(std::locale::classic());
+  text.precision(17);
+  text << hatch::canonicalParams(params) << " dpi=" << opt.dpi << " previewTravel=" << opt.previewTravel;
+  return text.str();
 }
 
 struct Tally {
