@@ -42,7 +42,8 @@ void defineBatchOptions(CLI::App& app, BatchCli& o) {
   app.add_option("--turntable", o.turntable,
                  "K views at azimuths evenly spaced from --view's, at its elevation (count; default: off)")
       ->check(CLI::PositiveNumber);
-  app.add_option("-j,--jobs", o.jobs, "Models rendered at once in a batch (0: all cores; above 1 each uses one thread)")
+  app.add_option("-j,--jobs", o.jobs, "Models, or views of fewer models, rendered at once in a batch (0: all cores; "
+                 "above 1 each on one thread)")
       ->check(CLI::NonNegativeNumber)->capture_default_str();
   app.add_option("--shard", o.shard,
                  "Render only the K-th of N slices K/N (1-based) of the sorted work list (default: 1/1, all)");

@@ -4,11 +4,15 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "hatch/batch/work_list.h"
 
@@ -103,46 +107,82 @@ const char* statusName(JobStatus status) {
   return "failed";
 }
 
-std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
-                                    bool skipExisting, Logger* log, const JobHooks& hooks) {
-  RenderParams viewParams = params;
-  viewParams.title = fs::path(job.input).filename().string();
-  std::vector<ViewResult> results;
-  auto finish = [&](ViewResult r) {
-    if (hooks.onViewDone) hooks.onViewDone(results.size(), r);
-    results.push_back(std::move(r));
-  };
-  std::optional<PreparedModel> model;  // the shared part: mesh, index, seeding (once, when needed)
-  std::optional<ViewResult> prepareFailed;
-  for (size_t v = 0; v < job.views.size(); ++v) {
-    const ViewJob& view = job.views[v];
-    if (skipExisting && upToDate(view)) {
-      ViewResult skipped;
-      skipped.status = JobStatus::Skipped;
-      finish(std::move(skipped));
-      continue;
-    }
-    if (hooks.cancelled && hooks.cancelled()) break;
-    if (!model && !prepareFailed) {
-      if (hooks.onStage) hooks.onStage("load");
-      try {
-        model.emplace(prepareModel(job.input, viewParams, log));
-      } catch (...) {
-        prepareFailed = failureOf(std::current_exception(), job.input);
-      }
-    }
-    if (prepareFailed) {
-      finish(*prepareFailed);
-      continue;
-    }
-    if (hooks.onStage) hooks.onStage("view " + std::to_string(v + 1) + "/" + std::to_string(job.views.size()));
-    try {
-      finish(runView(*model, job, view, viewParams, output, log, hooks));
-    } catch (...) {
-      finish(failureOf(std::current_exception(), job.input));
+namespace {
+
+// Results handed on in view order as they come in from any thread: a view's result
+// waits until every earlier view has one.
+class InOrder {
+ public:
+  InOrder(size_t views, const JobHooks& hooks) : done_(views), hooks_(hooks) {}
+  void put(size_t view, ViewResult r) {
+    std::lock_guard lock(mutex_);
+    done_[view] = std::move(r);
+    while (results_.size() < done_.size() && done_[results_.size()]) {
+      if (hooks_.onViewDone) hooks_.onViewDone(results_.size(), *done_[results_.size()]);
+      results_.push_back(std::move(*done_[results_.size()]));
     }
   }
-  return results;
+  std::vector<ViewResult> take() { return std::move(results_); }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::optional<ViewResult>> done_;
+  std::vector<ViewResult> results_;
+  const JobHooks& hooks_;
+};
+
+}  // namespace
+
+std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
+                                    bool skipExisting, Logger* log, const JobHooks& hooks, int viewWorkers) {
+  RenderParams viewParams = params;
+  viewParams.title = fs::path(job.input).filename().string();
+  InOrder results(job.views.size(), hooks);
+  std::vector<size_t> todo;  // the views to render
+  for (size_t v = 0; v < job.views.size(); ++v) {
+    if (!(skipExisting && upToDate(job.views[v]))) {
+      todo.push_back(v);
+      continue;
+    }
+    ViewResult skipped;
+    skipped.status = JobStatus::Skipped;
+    results.put(v, std::move(skipped));
+  }
+  auto cancelled = [&] { return hooks.cancelled && hooks.cancelled(); };
+  if (todo.empty() || cancelled()) return results.take();
+
+  std::optional<PreparedModel> model;  // the shared part: mesh, index, seeding (once)
+  std::optional<ViewResult> prepareFailed;
+  if (hooks.onStage) hooks.onStage("load");
+  try {
+    model.emplace(prepareModel(job.input, viewParams, log));
+  } catch (...) {
+    prepareFailed = failureOf(std::current_exception(), job.input);
+  }
+  // Views side by side, each on one thread: they share nothing but the prepared model
+  const size_t workers = std::clamp<size_t>(static_cast<size_t>(std::max(1, viewWorkers)), 1, todo.size());
+  if (workers > 1) viewParams.threads = 1;
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t i; !cancelled() && (i = next++) < todo.size();) {
+      const size_t v = todo[i];
+      if (prepareFailed) {
+        results.put(v, *prepareFailed);
+        continue;
+      }
+      if (hooks.onStage) hooks.onStage("view " + std::to_string(v + 1) + "/" + std::to_string(job.views.size()));
+      try {
+        results.put(v, runView(*model, job, job.views[v], viewParams, output, log, hooks));
+      } catch (...) {
+        results.put(v, failureOf(std::current_exception(), job.input));
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (size_t w = 1; w < workers; ++w) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  return results.take();
 }
 
 std::string framePath(const std::string& output, int step) {

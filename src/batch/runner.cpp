@@ -11,7 +11,7 @@ BatchRunner::BatchRunner(std::vector<ModelJob> jobs, RenderParams params, Output
                          bool skipExisting)
     : jobs_(std::move(jobs)), params_(std::move(params)), output_(output),
       workers_(std::clamp<int>(workers, 1, std::max<int>(1, static_cast<int>(jobs_.size())))),
-      skipExisting_(skipExisting), results_(jobs_.size()) {
+      viewWorkers_(std::max(1, workers / workers_)), skipExisting_(skipExisting), results_(jobs_.size()) {
   if (workers_ > 1) params_.threads = 1;
 }
 
@@ -37,7 +37,7 @@ void BatchRunner::work(Logger* log, const std::function<void(const BatchEvent&)>
       std::lock_guard lock(resultsMutex_);
       results_[j].push_back(r);
     };
-    std::vector<ViewResult> done = runModelJob(jobs_[j], params_, output_, skipExisting_, log, hooks);
+    std::vector<ViewResult> done = runModelJob(jobs_[j], params_, output_, skipExisting_, log, hooks, viewWorkers_);
     if (!stopped_) tell(j, "done", &done);
   }
 }

@@ -121,6 +121,31 @@ TEST(Batch, TurntableSharesTheModelAndMatchesSingleViews) {
   EXPECT_TRUE(fs::exists(dir + "/v-az045.5-el+00.svg"));
 }
 
+TEST(Batch, TurntableViewsSideBySideGiveTheSameBytesInViewOrder) {
+  std::string dir = test::tempDir("batch");
+  std::string model = test::dataPath("spot.obj");
+  std::string run = model + " --turntable 5 --view 20,10 --format svg,png" + std::string(kFast);
+  CliRun one = hatch(run + " -o " + dir + "/one/ -j 1", dir);
+  ASSERT_EQ(one.code, 0) << one.err;
+  CliRun three = hatch(run + " -o " + dir + "/three/ -j 3 --report " + dir + "/report.json", dir);
+  ASSERT_EQ(three.code, 0) << three.err;
+  int files = 0;
+  for (auto& e : fs::directory_iterator(dir + "/one")) {
+    if (e.path().filename().string()[0] == '.') continue;  // the stamps name their outputs' folder
+    EXPECT_TRUE(slurp(e.path()) == slurp(dir + "/three/" + e.path().filename().string())) << e.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 10);
+  std::string report = slurp(dir + "/report.json");
+  size_t at = 0;
+  for (const char* az : {"\"azimuth\": 20", "\"azimuth\": 92", "\"azimuth\": 164", "\"azimuth\": 236",
+                         "\"azimuth\": 308"}) {
+    size_t found = report.find(az, at);
+    EXPECT_NE(found, std::string::npos) << az << "\n" << report;
+    at = found == std::string::npos ? at : found;
+  }
+}
+
 TEST(Batch, ShardsSplitTheListDisjointly) {
   std::string dir = test::tempDir("batch");
   fs::create_directories(dir + "/in");

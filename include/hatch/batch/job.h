@@ -61,9 +61,13 @@ struct JobHooks {
 // whose outputs all exist and whose stamp file holds job's stamp is Skipped without
 // any work (and a job whose views are all skipped loads nothing). A failure while
 // preparing fails every view with the same error; a failing view does not stop the
-// next one. Never throws hatch::Error.
+// next one. With viewWorkers > 1 and several views to render, up to viewWorkers
+// views render at once, each on one thread (params.threads = 1); the hooks and `log`
+// are then called from those threads (onViewDone still in view order, one at a time),
+// and the drawings are the same. Never throws hatch::Error.
 std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
-                                    bool skipExisting, Logger* log = nullptr, const JobHooks& hooks = {});
+                                    bool skipExisting, Logger* log = nullptr, const JobHooks& hooks = {},
+                                    int viewWorkers = 1);
 
 // The stamp of a view: a hash (hex) of `optionsText` (every option that affects
 // the drawing, as text), the view, the output paths and the input's size and

@@ -1,8 +1,11 @@
 #pragma once
 // Runs a batch's model jobs on worker threads (std::thread): each worker takes the
-// next model of the list, so up to `workers` models render at once. With more than
-// one worker, every job's inner parallel stages use one thread (params.threads = 1),
-// so the cores are not oversubscribed; the drawings never depend on it.
+// next model of the list, so up to `workers` models render at once. With fewer
+// models than workers, the spare workers go to the views: a model's views render
+// side by side (workers / models at once, runModelJob's viewWorkers). With more than
+// one model or view at once, every inner parallel stage uses one thread
+// (params.threads = 1), so the cores are not oversubscribed and no time goes to
+// the stages' serial parts and barriers; the drawings never depend on it.
 // Silent: results are returned, events go to the caller's callback.
 
 #include <atomic>
@@ -45,7 +48,8 @@ class BatchRunner {
   std::vector<ModelJob> jobs_;
   RenderParams params_;
   OutputParams output_;
-  int workers_;
+  int workers_;      // models at once
+  int viewWorkers_;  // views of one model at once
   bool skipExisting_;
   std::atomic<size_t> next_{0};
   std::atomic<bool> stopped_{false};
