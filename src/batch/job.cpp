@@ -109,25 +109,26 @@ const char* statusName(JobStatus status) {
 
 namespace {
 
-// Results handed on in view order as they come in from any thread: a view's result
-// waits until every earlier view has one.
+// Results as they come in from any thread: each handed to onViewDone at once, and
+// returned in view order up to the first view without one (a cancelled job's).
 class InOrder {
  public:
   InOrder(size_t views, const JobHooks& hooks) : done_(views), hooks_(hooks) {}
   void put(size_t view, ViewResult r) {
     std::lock_guard lock(mutex_);
+    r.view = view;
+    if (hooks_.onViewDone) hooks_.onViewDone(view, r);
     done_[view] = std::move(r);
-    while (results_.size() < done_.size() && done_[results_.size()]) {
-      if (hooks_.onViewDone) hooks_.onViewDone(results_.size(), *done_[results_.size()]);
-      results_.push_back(std::move(*done_[results_.size()]));
-    }
   }
-  std::vector<ViewResult> take() { return std::move(results_); }
+  std::vector<ViewResult> take() {
+    std::vector<ViewResult> results;
+    for (size_t v = 0; v < done_.size() && done_[v]; ++v) results.push_back(std::move(*done_[v]));
+    return results;
+  }
 
  private:
   std::mutex mutex_;
   std::vector<std::optional<ViewResult>> done_;
-  std::vector<ViewResult> results_;
   const JobHooks& hooks_;
 };
 

@@ -35,7 +35,10 @@ void BatchRunner::work(Logger* log, const std::function<void(const BatchEvent&)>
     hooks.guardWrite = [&](const std::function<void()>& write) { guardWrite(write); };
     hooks.onViewDone = [&](size_t, const ViewResult& r) {
       std::lock_guard lock(resultsMutex_);
-      results_[j].push_back(r);
+      auto& done = results_[j];  // kept in view order
+      done.insert(std::upper_bound(done.begin(), done.end(), r.view,
+                                   [](size_t v, const ViewResult& x) { return v < x.view; }),
+                  r);
     };
     std::vector<ViewResult> done = runModelJob(jobs_[j], params_, output_, skipExisting_, log, hooks, viewWorkers_);
     if (!stopped_) tell(j, "done", &done);
@@ -61,9 +64,8 @@ std::vector<std::vector<ViewResult>> BatchRunner::results() const {
 Json batchReport(const std::vector<ModelJob>& jobs, const std::vector<std::vector<ViewResult>>& results) {
   Json report = Json::array();
   for (size_t j = 0; j < jobs.size() && j < results.size(); ++j) {
-    for (size_t v = 0; v < results[j].size(); ++v) {
-      const ViewJob& view = jobs[j].views[v];
-      const ViewResult& r = results[j][v];
+    for (const ViewResult& r : results[j]) {
+      const ViewJob& view = jobs[j].views[r.view];
       Json record = Json::object();
       record["input"] = jobs[j].input;
       Json angles = Json::object();

@@ -214,12 +214,13 @@ TEST(Batch, BadUsageIsFoundBeforeAnyWork) {
   }
 }
 
-TEST(Batch, AnInterruptedBatchRecordsWhatFinishedAndLeavesNoPartialFile) {
-  std::string dir = test::tempDir("batch");
-  fs::create_directories(dir + "/in");
-  for (const char* n : {"a", "b", "c", "d", "e", "f"}) fs::copy_file(test::dataPath("spot.obj"), dir + "/in/" + n + ".obj");
-  std::string cmd = std::string("(") + HATCH_BINARY + " " + dir + "/in -o " + dir + "/out/ -j 1 --steps 60 --report " +
-                    dir + "/report.json 2>" + dir + "/err.txt & pid=$!; sleep 4; kill -INT $pid; wait $pid; echo $? >" +
+// Runs hatch INPUT -o DIR/out/ ARGS, interrupts it after `seconds`; every drawing
+// written is recorded as ok in the report, nothing else is left in the output folder.
+void expectInterruptRecordsWhatFinished(const std::string& dir, const std::string& input, const std::string& args,
+                                        int seconds, int views) {
+  std::string cmd = std::string("(") + HATCH_BINARY + " " + input + " -o " + dir + "/out/ " + args + " --report " +
+                    dir + "/report.json 2>" + dir + "/err.txt & pid=$!; sleep " +
+                    std::to_string(seconds) + "; kill -INT $pid; wait $pid; echo $? >" +
                     dir + "/code.txt)";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(std::stoi(slurp(dir + "/code.txt")), 130) << slurp(dir + "/err.txt");
@@ -228,12 +229,29 @@ TEST(Batch, AnInterruptedBatchRecordsWhatFinishedAndLeavesNoPartialFile) {
   EXPECT_EQ(report.front(), '[');
   EXPECT_EQ(report.substr(report.size() - 2), "]\n");
   int ok = count(report, "\"status\": \"ok\"");
-  EXPECT_LT(ok, 6);
+  EXPECT_LT(ok, views);
   int svgs = 0;
-  for (auto& e : fs::directory_iterator(dir + "/out")) svgs += e.path().extension() == ".svg";
+  for (auto& e : fs::directory_iterator(dir + "/out")) {
+    if (e.path().extension() != ".svg") continue;
+    ++svgs;
+    EXPECT_NE(report.find("\"" + e.path().string() + "\""), std::string::npos) << e.path();
+  }
   EXPECT_EQ(svgs, ok);  // every finished view recorded, nothing else written
   EXPECT_NE(slurp(dir + "/err.txt").find("interrupted"), std::string::npos);
   expectNoTemporaries(dir);
+}
+
+TEST(Batch, AnInterruptedBatchRecordsWhatFinishedAndLeavesNoPartialFile) {
+  std::string dir = test::tempDir("batch");
+  fs::create_directories(dir + "/in");
+  for (const char* n : {"a", "b", "c", "d", "e", "f"}) fs::copy_file(test::dataPath("spot.obj"), dir + "/in/" + n + ".obj");
+  expectInterruptRecordsWhatFinished(dir, dir + "/in", "-j 1 --steps 60", 4, 6);
+}
+
+TEST(Batch, AnInterruptedTurntableRecordsEveryViewWrittenSideBySide) {
+  std::string dir = test::tempDir("batch");
+  expectInterruptRecordsWhatFinished(dir, test::dataPath("torus.obj"), "--turntable 40 -j 2 --particles 800 --steps 5",
+                                     10, 40);
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ enum class JobStatus { Ok, Failed, Skipped };
 const char* statusName(JobStatus status);  // "ok", "failed", "skipped"
 
 struct ViewResult {
+  size_t view = 0;                               // index in ModelJob::views
   JobStatus status = JobStatus::Failed;
   Error::Kind errorKind = Error::Kind::Runtime;  // when failed
   std::string error;                             // when failed: one line, file and cause
@@ -48,7 +49,8 @@ struct JobHooks {
   // Every file write runs inside guardWrite(write); a caller that must stop writes
   // (a shutdown) holds them here. Default: the write runs at once.
   std::function<void(const std::function<void()>& write)> guardWrite;
-  // Each view's result as soon as it is known, in view order.
+  // Each view's result as soon as it is known (with several view workers, not
+  // necessarily in view order; one call at a time).
   std::function<void(size_t view, const ViewResult& result)> onViewDone;
   // With params.frames > 0: also write the drawing every `frames` solver steps
   // beside each output (out.svg -> out-0010.svg).
@@ -63,8 +65,7 @@ struct JobHooks {
 // preparing fails every view with the same error; a failing view does not stop the
 // next one. With viewWorkers > 1 and several views to render, up to viewWorkers
 // views render at once, each on one thread (params.threads = 1); the hooks and `log`
-// are then called from those threads (onViewDone still in view order, one at a time),
-// and the drawings are the same. Never throws hatch::Error.
+// are then called from those threads, and the drawings are the same. Never throws hatch::Error.
 std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& params, const OutputParams& output,
                                     bool skipExisting, Logger* log = nullptr, const JobHooks& hooks = {},
                                     int viewWorkers = 1);
