@@ -3,3 +3,5 @@ hatch_module(mesh
   DEPS hatch_core)
 # The scanners parse numbers with fast_float (header-only).
 target_link_libraries(hatch_mesh PRIVATE FastFloat::fast_float)
+# The weld and bounds run their independent parts in parallel.
+target_link_libraries(hatch_mesh PRIVATE OpenMP::OpenMP_CXX)

@@ -46,21 +46,16 @@ bool isContour(const TriangleSoup& m, const Edge& e, const Side& s0, const Side&
 }
 
 // Dihedral test with the second normal flipped when the pair is wound inconsistently
-// (both triangles run along the edge in the same direction).
-bool isCrease(const TriangleSoup& m, const Side& s0, const Side& s1, double cosLimit) {
-  auto normal = [&](int t) {
-    const Tri& f = m.triangles[t];
-    return (m.positions[f[1]] - m.positions[f[0]]).cross(m.positions[f[2]] - m.positions[f[0]]).normalized();
-  };
-  Vec3 n0 = normal(s0.tri), n1 = normal(s1.tri);
-  if (s0.from == s1.from) n1 = -n1;
-  return n0.dot(n1) < cosLimit;
+// (both triangles run along the edge in the same direction). normal: unit face normals.
+bool isCrease(const std::vector<Vec3>& normal, const Side& s0, const Side& s1, double cosLimit) {
+  const double same = s0.from == s1.from ? -1.0 : 1.0;
+  return same * normal[s0.tri].dot(normal[s1.tri]) < cosLimit;
 }
 
 // Edges drawn as mesh edges: boundary and non-manifold edges always; contour edges
 // (isContour) among the others, except smooth ones when the smooth contour is drawn
 // (there the contour runs inside the faces); creases when asked.
-std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const std::vector<char>& smooth,
+std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const detail::SmoothParts& smooth,
                             const Camera& cam, const OutlineParams& p) {
   const int ne = static_cast<int>(map.edges.size());
   const double cosLimit = std::cos(p.creaseAngleDeg * kPi / 180.0);
@@ -74,8 +69,8 @@ std::vector<char> pickEdges(const TriangleSoup& m, const EdgeMap& map, const std
     }
     const Side& s0 = map.sides[e.first];
     const Side& s1 = map.sides[e.first + 1];
-    const bool contour = !(p.smoothContours && smooth[k]) && isContour(m, e, s0, s1, cam);
-    pick[k] = contour || (p.creaseAngleDeg < 180 && isCrease(m, s0, s1, cosLimit));
+    const bool contour = !(p.smoothContours && smooth.smooth[k]) && isContour(m, e, s0, s1, cam);
+    pick[k] = contour || (p.creaseAngleDeg < 180 && isCrease(smooth.normal, s0, s1, cosLimit));
   }
   return pick;
 }
@@ -305,7 +300,7 @@ Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuf
   const TriangleSoup& m = welded.mesh;
   const EdgeMap map = detail::buildEdgeMap(m, detail::usableTriangles(m));
   const detail::SmoothParts smooth = detail::smoothParts(m, map);
-  const std::vector<char> pick = pickEdges(m, map, smooth.smooth, camera, params);
+  const std::vector<char> pick = pickEdges(m, map, smooth, camera, params);
   std::vector<int> picked;
   for (size_t k = 0; k < pick.size(); ++k)
     if (pick[k]) picked.push_back(static_cast<int>(k));

@@ -41,6 +41,7 @@ struct ContourSegment {
 struct SmoothParts {
   std::vector<char> smooth;       // per edge of the map
   std::vector<signed char> flip;  // per triangle
+  std::vector<Vec3> normal;       // per triangle: unit right-hand-rule normal (zero if degenerate)
 };
 
 // The rule above, winding-free: two triangles whose windings disagree still make a

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <random>
 
 #include "hatch/mesh/weld.h"
@@ -118,6 +120,36 @@ TEST(Weld, MatchesTheBruteForceDefinitionOnClustersAtCellBorders) {
     s.positions.resize(3 * s.triangles.size());
     EXPECT_EQ(weldVertices(s, tol).vertexMap, bruteForceWeld(s.positions, tol)) << "tolerance " << tol;
   }
+}
+
+TEST(Weld, MatchesTheBruteForceDefinitionAtWideCellBordersForAnyThreadCount) {
+  // Clusters around multiples of 16 x tolerance (the grid's cell borders and middles,
+  // whatever its cell width up to 32 x tolerance), far from the origin too, with exact
+  // copies and pairs exactly `tolerance` apart; welded with one and with two threads.
+  std::mt19937 rng(11);
+  for (double tol : {1e-3, 0.5}) {
+    for (double offset : {0.0, 1e4}) {
+      std::uniform_real_distribution<double> jitter(-1.5 * tol, 1.5 * tol);
+      std::uniform_int_distribution<int> site(-4, 4);
+      TriangleSoup s;
+      for (int i = 0; i < 900; ++i) {
+        Vec3 c = Vec3(site(rng), site(rng), site(rng)) * 16 * tol + Vec3::Constant(offset);
+        Vec3 p = c + Vec3(jitter(rng), jitter(rng), jitter(rng)) * (i % 3 == 0 ? 0.0 : 1.0);
+        s.positions.push_back(p);
+        if (i % 5 == 0) s.positions.push_back(p + Vec3(0, 0, tol));
+        if (i % 7 == 0) s.positions.push_back(p);
+      }
+      for (size_t i = 0; i + 2 < s.positions.size(); i += 3)
+        s.triangles.push_back({int(i), int(i + 1), int(i + 2)});
+      s.positions.resize(3 * s.triangles.size());
+      const std::vector<int> expected = bruteForceWeld(s.positions, tol);
+      for (int threads : {1, 2}) {
+        omp_set_num_threads(threads);
+        EXPECT_EQ(weldVertices(s, tol).vertexMap, expected) << "tolerance " << tol << ", threads " << threads;
+      }
+    }
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 TEST(Weld, UnreferencedVerticesAreLeftOutAndResultIsDeterministic) {
