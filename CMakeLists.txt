@@ -19,6 +19,7 @@ find_package(FastFloat REQUIRED CONFIG)       # the mesh scanners' number parsin
 find_package(OpenSubdiv REQUIRED MODULE)      # our cmake/FindOpenSubdiv.cmake, never the broken config
 find_package(OpenMP REQUIRED)
 find_package(CLI11 2.1 REQUIRED CONFIG)
+find_package(pugixml REQUIRED)               # hatch compare's SVG reader
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-png)
 
@@ -36,7 +37,7 @@ function(hatch_module name)
   set_target_properties(hatch_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-set(HATCH_MODULES core mesh geometry draw plot view seed sph illustrate output render batch)
+set(HATCH_MODULES core mesh geometry draw plot view seed sph illustrate output render batch compare)
 foreach(m IN LISTS HATCH_MODULES)
   add_subdirectory(src/${m})
 endforeach()
@@ -47,8 +48,8 @@ target_link_libraries(hatch_all INTERFACE hatch_render hatch_batch)
 add_library(hatch::hatch ALIAS hatch_all)
 
 add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp app/batch_cli.cpp app/progress.cpp
-  app/config.cpp)
-target_link_libraries(hatch PRIVATE hatch::hatch CLI11::CLI11 hatch_warnings)
+  app/config.cpp app/compare_cli.cpp)
+target_link_libraries(hatch PRIVATE hatch::hatch hatch_compare CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}"
   HATCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

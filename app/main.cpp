@@ -12,6 +12,7 @@
 #include "hatch/output/write.h"
 #include "hatch/render.h"
 #include "batch_cli.h"
+#include "compare_cli.h"
 #include "config.h"
 #include "options.h"
 #include "progress.h"
@@ -57,6 +58,7 @@ int runSingle(const CliOptions& opt, const std::string& model, const hatch::Rend
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "compare") return runCompare(argc - 1, argv + 1);
   CliOptions opt;
   CLI::App app{"hatch: pen-and-ink hatching of 3D triangle models (SVG for plotters, PDF, PNG)"};
   defineOptions(app, opt);

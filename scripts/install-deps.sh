@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev
   parallel librsvg2-bin poppler-utils libxml2-utils
+  libpugixml-dev
 )
 
 missing=()

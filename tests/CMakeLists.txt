@@ -24,6 +24,6 @@ function(hatch_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
-foreach(m core mesh geometry draw plot view seed sph illustrate output cli)
+foreach(m core mesh geometry draw plot view seed sph illustrate output compare cli)
   add_subdirectory(${m})
 endforeach()
