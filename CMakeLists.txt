@@ -10,6 +10,12 @@ endif()
 
 option(HATCH_BUILD_TESTS "Build the tests (default: when top-level)" ${PROJECT_IS_TOP_LEVEL})
 option(HATCH_BUILD_BENCHMARKS "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
+option(HATCH_SANITIZE "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (scripts/test.sh --sanitize)" OFF)
+if(HATCH_SANITIZE)
+  # Any finding stops the process with a report: a test that trips one fails.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Dependencies: Debian packages only (../shared/DEPENDENCIES.md for the pitfalls).

@@ -8,7 +8,9 @@ build="${BUILD_DIR:-$root/build}"
 launcher=()
 # ccache, where the machine has it, makes rebuilds of unchanged sources free (optional).
 if command -v ccache >/dev/null 2>&1; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >/dev/null
+# HATCH_CMAKE_ARGS: extra configure arguments, e.g. -DHATCH_SANITIZE=ON (scripts/test.sh --sanitize).
+# shellcheck disable=SC2086  # several words
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" ${HATCH_CMAKE_ARGS:-} >/dev/null
 jobs="$(nproc 2>/dev/null || echo 2)"
 if [ $# -eq 0 ]; then
   cmake --build "$build" -j "$jobs"

@@ -21,9 +21,15 @@ function(hatch_test name)
   endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} hatch_test_support GTest::gtest_main hatch_warnings)
   # Passive OpenMP waits: spinning idle threads slow a loaded machine badly (8x measured).
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
+  # Sanitized builds run several times slower: they get a longer timeout.
+  if(HATCH_SANITIZE)
+    set(timeout 3600)
+  else()
+    set(timeout 900)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${timeout} ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
-foreach(m core mesh geometry draw plot view seed sph illustrate output compare cli)
+foreach(m core mesh geometry draw plot view seed sph illustrate output compare cli golden)
   add_subdirectory(${m})
 endforeach()

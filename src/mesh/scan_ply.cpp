@@ -104,7 +104,6 @@ void locateProperties(const std::string& path, PlyHeader& h) {
     if (el.name == "face") h.faceElement = static_cast<int>(e);
   }
   if (h.vertexElement < 0) failInput(path, "PLY header has no vertex element", h.bodyLine);
-  if (h.faceElement < 0 || h.elements[h.faceElement].count == 0) failInput(path, "no faces");
   const auto& vp = h.elements[h.vertexElement].properties;
   for (size_t p = 0; p < vp.size(); ++p)
     for (int k = 0; k < 3; ++k)
@@ -282,7 +281,7 @@ Scan scanPly(const std::string& path, std::string_view bytes) {
   PlyHeader h = parsePlyHeader(path, bytes);
   Scan scan;
   scan.vertices = h.elements[h.vertexElement].count;
-  scan.faces = h.elements[h.faceElement].count;
+  scan.faces = h.faceElement < 0 ? 0 : h.elements[h.faceElement].count;
   const bool binary = h.format != PlyFormat::Ascii;
   // Every property takes at least its size (binary) or one character (ASCII): a count
   // beyond that is a truncated file, found before anything is allocated.
@@ -296,8 +295,9 @@ Scan scanPly(const std::string& path, std::string_view bytes) {
   if (minBytes > body) {
     failInput(path, std::string(binary ? "truncated binary PLY" : "truncated PLY") + ": the header declares " +
                         std::to_string(scan.vertices) + " vertices and " + std::to_string(scan.faces) +
-                        " faces, more than the file holds", 0, static_cast<std::int64_t>(bytes.size()));
+                        " faces, more elements than the file holds", 0, static_cast<std::int64_t>(bytes.size()));
   }
+  if (scan.faces == 0) failInput(path, "no faces");
   scan.positions.reserve(scan.vertices);
   scan.faceStart.reserve(scan.faces + 1);
   if (binary) {

@@ -220,6 +220,10 @@ Scan scanOff(const std::string& path, std::string_view bytes) {
   if (tokens.size() < first + 2 || !parseInt(tokens[first], nv) || !parseInt(tokens[first + 1], nf) ||
       (tokens.size() > first + 2 && !parseInt(tokens[first + 2], ne)) || nv < 0 || nf < 0)
     failInput(path, "expected the counts 'vertices faces edges'", reader.lineNumber());
+  // Every record takes at least two bytes: a larger claim is refused before anything is read.
+  if (static_cast<unsigned long long>(nv) + static_cast<unsigned long long>(nf) > bytes.size() / 2)
+    failInput(path, "the header declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                        " faces, more elements than the file holds", reader.lineNumber());
   scan.positions.reserve(static_cast<size_t>(std::min<long long>(nv, static_cast<long long>(bytes.size()))));
   // Vertices.
   for (long long v = 0; v < nv; ++v) {

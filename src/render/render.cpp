@@ -18,6 +18,7 @@
 #include "hatch/mesh/weld.h"
 #include "hatch/plot/plot_time.h"
 #include "hatch/plot/split_ink.h"
+#include "hatch/render/limits.h"
 #include "hatch/render/provenance.h"
 #include "hatch/view/depth_buffer.h"
 
@@ -229,6 +230,7 @@ void validateParams(const RenderParams& params) { validate(params); }
 
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
+  checkLimits(params, depthPixelsPerUnit(params.page));
   if (params.threads > 0) omp_set_num_threads(params.threads);
   Json stats = Json::object();
   stats["model"] = std::filesystem::path(modelPath).filename().string();
@@ -257,6 +259,7 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
                         const FrameCallback& onFrame) {
   validate(params);
+  checkLimits(params, depthPixelsPerUnit(params.page));
   if (params.threads > 0) omp_set_num_threads(params.threads);
   RenderResult result;
   Json& stats = result.stats;

@@ -192,7 +192,7 @@ DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double 
   if (!(pixelsPerUnit > 0) || !std::isfinite(pixelsPerUnit))
     throw Error(Error::Kind::Usage, "", "depth buffer resolution must be positive");
   const double c = std::ceil(camera.width * ppu_), r = std::ceil(camera.height * ppu_);
-  if (!(c * r <= double(1 << 28))) throw Error(Error::Kind::Usage, "", "depth buffer too large");
+  if (!(c * r <= kMaxDepthBufferPixels)) throw Error(Error::Kind::Usage, "", "depth buffer too large");
   cols_ = std::max(1, static_cast<int>(c));
   rows_ = std::max(1, static_cast<int>(r));
   depth_.assign(static_cast<size_t>(cols_) * rows_, kFar);

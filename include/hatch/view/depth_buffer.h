@@ -22,6 +22,9 @@
 
 namespace hatch {
 
+// The most pixels a depth buffer may have (2^28: 2 GB of depth and triangle index).
+inline constexpr double kMaxDepthBufferPixels = double(1 << 28);
+
 class DepthBuffer {
  public:
   // Rasterizes every triangle of `soup` (both windings) at `pixelsPerUnit` pixels per
