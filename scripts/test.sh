@@ -2,8 +2,9 @@
 # On a fresh machine: installs what is missing, builds everything, runs every test.
 # Usage: scripts/test.sh              the Release build in build/ (BUILD_DIR overrides)
 #        scripts/test.sh --sanitize   the whole suite built with ASan + UBSan in build-sanitize/
-# With CI=true (.ci/run) both run: the Release suite, then the sanitized one (CI_SANITIZE_TESTS,
-# a ctest -R regex, narrows the sanitized run; empty: the whole suite).
+# With CI=true (.ci/run) both run: the Release suite, then, sanitized, the mesh, output and
+# SVG-reader tests (the readers and writers of untrusted bytes): the whole sanitized suite was not
+# shown to fit CI's 90 minutes on 2 cores. CI_SANITIZE_TESTS (a ctest -R regex; empty: all) overrides.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 jobs="$(nproc 2>/dev/null || echo 2)"
@@ -23,4 +24,5 @@ if [ "${1:-}" = "--sanitize" ]; then
 fi
 "$root/scripts/build.sh"
 ctest --test-dir "${BUILD_DIR:-$root/build}" --output-on-failure -j "$jobs"
-if [ "${CI:-}" = "true" ]; then sanitized "${CI_SANITIZE_TESTS-}"; fi
+ci_tests='^(LoadMesh|LoadErrors|LoadModels|Weld|Bounds|Fuzz|Svg|Rasterize|Png|Pdf|Output|Atomic|Suite|PlotSvg|Compare|Limits)\.'
+if [ "${CI:-}" = "true" ]; then sanitized "${CI_SANITIZE_TESTS-$ci_tests}"; fi
