@@ -89,7 +89,9 @@ TEST(GoldenTolerance, AChangedSpacingFails) {
   const std::string svg = render(c, " --spacing 1.3", "-spacing");
   const auto r = test::hatch("compare " + std::string(HATCH_GOLDEN_DIR) + "/" + c.name + ".svg " + svg, outDir());
   EXPECT_EQ(r.code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("layer \"2 hatch\""), std::string::npos) << r.out;
+  const size_t hatchLine = r.out.find("layer \"2 hatch\"");
+  ASSERT_NE(hatchLine, std::string::npos) << r.out;
+  EXPECT_NE(r.out.substr(hatchLine, r.out.find('\n', hatchLine) - hatchLine).find("BEYOND"), std::string::npos) << r.out;
 }
 
 }  // namespace
