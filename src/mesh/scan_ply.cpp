@@ -110,6 +110,7 @@ void locateProperties(const std::string& path, PlyHeader& h) {
       if (vp[p].name == std::string(1, static_cast<char>('x' + k)) && !vp[p].isList) h.xyz[k] = static_cast<int>(p);
   if (h.xyz[0] < 0 || h.xyz[1] < 0 || h.xyz[2] < 0)
     failInput(path, "PLY vertex element lacks an x, y or z property", h.bodyLine);
+  if (h.faceElement < 0) return;  // no faces: scanPly says so after checking the counts
   const auto& fp = h.elements[h.faceElement].properties;
   for (size_t p = 0; p < fp.size(); ++p)
     if (fp[p].isList && (fp[p].name == "vertex_indices" || fp[p].name == "vertex_index"))

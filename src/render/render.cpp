@@ -68,6 +68,13 @@ IllustrationParams illustrationParams(const RenderParams& p) {
   return ip;
 }
 
+// Depth buffer resolution: the longer page side gets at least 2048 pixels, and never
+// fewer pixels than the page has at 96 dpi.
+double depthPixelsPerUnit(const PageParams& page) {
+  double atScreen = 96.0 * inchesPerUnit(page.unit);
+  return std::max(2048.0 / std::max(page.width, page.height), atScreen);
+}
+
 void validate(const RenderParams& p) {
   if (!(p.page.width > 0 && p.page.height > 0)) usageError("--size: width and height must be positive");
   inchesPerUnit(p.page.unit);  // throws on an unknown unit
@@ -78,13 +85,7 @@ void validate(const RenderParams& p) {
   if (p.minStroke < 0) usageError("--min-stroke must be >= 0");
   if (!(p.splitInkMm >= 0 && std::isfinite(p.splitInkMm))) usageError("--split-ink must be positive");
   validateIllustrationParams(illustrationParams(p));
-}
-
-// Depth buffer resolution: the longer page side gets at least 2048 pixels, and never
-// fewer pixels than the page has at 96 dpi.
-double depthPixelsPerUnit(const PageParams& page) {
-  double atScreen = 96.0 * inchesPerUnit(page.unit);
-  return std::max(2048.0 / std::max(page.width, page.height), atScreen);
+  checkLimits(p, depthPixelsPerUnit(p.page));
 }
 
 bool wanted(const RenderParams& p, LayerRole role) {
@@ -230,7 +231,6 @@ void validateParams(const RenderParams& params) { validate(params); }
 
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
-  checkLimits(params, depthPixelsPerUnit(params.page));
   if (params.threads > 0) omp_set_num_threads(params.threads);
   Json stats = Json::object();
   stats["model"] = std::filesystem::path(modelPath).filename().string();
@@ -259,7 +259,6 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
                         const FrameCallback& onFrame) {
   validate(params);
-  checkLimits(params, depthPixelsPerUnit(params.page));
   if (params.threads > 0) omp_set_num_threads(params.threads);
   RenderResult result;
   Json& stats = result.stats;

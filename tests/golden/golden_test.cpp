@@ -54,6 +54,9 @@ std::string render(const GoldenCase& c, const std::string& extra = "", const std
   return svg;
 }
 
+// ctest lists a case by its name, not its bytes.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.name; }
+
 class Golden : public testing::TestWithParam<GoldenCase> {};
 
 TEST_P(Golden, MatchesItsReference) {
