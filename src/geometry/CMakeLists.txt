@@ -1,1 +1,1 @@
-hatch_module(geometry SOURCES triangle_index.cpp surface_tracker.cpp DEPS hatch_core)
+hatch_module(geometry SOURCES triangle_index.cpp surface_tracker.cpp DEPS hatch_core OpenMP::OpenMP_CXX)

@@ -28,6 +28,10 @@ constexpr int kBins = 16;           // SAH bins per split
 constexpr int kMaxSahDepth = 48;    // below this depth splits fall back to the object median
 constexpr int kStackSize = 128;     // > kMaxSahDepth + log2(INT_MAX)
 constexpr double kSlackRel = 1e-10; // rounding slack on pruning, relative to the scene + query scale
+// Subtrees above this depth with at least kParallelItems items are built as separate
+// tasks and appended in order: the same arrays as a sequential build, for any thread count.
+constexpr int kParallelDepth = 4;
+constexpr int kParallelItems = 4096;
 
 struct Box {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -61,6 +65,22 @@ struct BuildItem {
   int triangle;
 };
 
+// A subtree's nodes and leaf triangles, in depth-first order, indices relative to itself.
+struct Subtree {
+  std::vector<Node> nodes;
+  std::vector<int> leafIds;
+  // Appends `sub` and returns the index of its root here.
+  int append(const Subtree& sub) {
+    const int nodeBase = static_cast<int>(nodes.size()), leafBase = static_cast<int>(leafIds.size());
+    for (Node node : sub.nodes) {
+      node.first += node.count == 0 ? nodeBase : leafBase;
+      nodes.push_back(node);
+    }
+    leafIds.insert(leafIds.end(), sub.leafIds.begin(), sub.leafIds.end());
+    return nodeBase;
+  }
+};
+
 // (b - a) x (c - a), normalised; zero if degenerate.
 Vec3 triangleNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
   const Vec3 n = (b - a).cross(c - a);
@@ -89,7 +109,9 @@ struct TriangleIndex::Impl {
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
   void build(std::vector<BuildItem>& items);
-  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth);
+  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth, Subtree& out) const;
+  int splitAt(std::vector<BuildItem>& items, int begin, int end, int depth, const Box& cbox) const;
+  void fillLeaves();
   int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
   std::vector<int> slotOf;      // per input triangle: its place in leaf order (leafTris, leafPlane)
 
@@ -176,64 +198,96 @@ int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int 
   return static_cast<int>(mid - items.begin());
 }
 
-int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth) {
-  const int index = static_cast<int>(nodes.size());
-  nodes.emplace_back();
+// Builds items[begin, end) into `out` (appended); returns its root's index in `out`.
+int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth, Subtree& out) const {
+  const int index = static_cast<int>(out.nodes.size());
+  out.nodes.emplace_back();
   Box box, cbox;
   for (int i = begin; i < end; ++i) {
     box.grow(items[i].box);
     cbox.grow(items[i].centroid);
   }
   for (int k = 0; k < 3; ++k) {
-    nodes[index].lo[k] = box.lo[k];
-    nodes[index].hi[k] = box.hi[k];
+    out.nodes[index].lo[k] = box.lo[k];
+    out.nodes[index].hi[k] = box.hi[k];
   }
   const int count = end - begin;
   if (count <= kLeafSize) {
-    nodes[index].first = static_cast<int>(leafIds.size());
-    nodes[index].count = count;
-    for (int i = begin; i < end; ++i) {
-      const int t = items[i].triangle;
-      slotOf[t] = static_cast<int>(leafIds.size());
-      leafIds.push_back(t);
-      leafTris.push_back({corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]});
-      leafPlane.push_back(pruningNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
-      leafBall.push_back(enclosingBall(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
-      leafNormal.push_back(triangleNormal(corners[3 * t], corners[3 * t + 1], corners[3 * t + 2]));
-    }
+    out.nodes[index].first = static_cast<int>(out.leafIds.size());
+    out.nodes[index].count = count;
+    for (int i = begin; i < end; ++i) out.leafIds.push_back(items[i].triangle);
     return index;
   }
-  int mid = depth < kMaxSahDepth ? splitSah(items, begin, end, cbox) : -1;
-  if (mid <= begin || mid >= end) {
-    // Object median along the widest centroid axis (index order breaks ties: deterministic).
-    const Vec3 ext = cbox.hi - cbox.lo;
-    int axis = 0;
-    if (ext.y() > ext[axis]) axis = 1;
-    if (ext.z() > ext[axis]) axis = 2;
-    mid = begin + count / 2;
-    std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
-                     [axis](const BuildItem& x, const BuildItem& y) {
-                       return x.centroid[axis] < y.centroid[axis] ||
-                              (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
-                     });
+  const int mid = splitAt(items, begin, end, depth, cbox);
+  int right;
+  if (depth < kParallelDepth && count >= kParallelItems) {
+    Subtree left, rightTree;
+#pragma omp task default(shared)
+    buildNode(items, begin, mid, depth + 1, left);
+    buildNode(items, mid, end, depth + 1, rightTree);
+#pragma omp taskwait
+    out.append(left);
+    right = out.append(rightTree);
+  } else {
+    buildNode(items, begin, mid, depth + 1, out);
+    right = buildNode(items, mid, end, depth + 1, out);
   }
-  buildNode(items, begin, mid, depth + 1);
-  const int right = buildNode(items, mid, end, depth + 1);
-  nodes[index].first = right;
-  nodes[index].count = 0;
+  out.nodes[index].first = right;
+  out.nodes[index].count = 0;
   return index;
 }
 
+// SAH split, or the object median along the widest centroid axis where SAH finds none
+// (index order breaks ties: deterministic).
+int TriangleIndex::Impl::splitAt(std::vector<BuildItem>& items, int begin, int end, int depth, const Box& cbox) const {
+  int mid = depth < kMaxSahDepth ? splitSah(items, begin, end, cbox) : -1;
+  if (mid > begin && mid < end) return mid;
+  const Vec3 ext = cbox.hi - cbox.lo;
+  int axis = 0;
+  if (ext.y() > ext[axis]) axis = 1;
+  if (ext.z() > ext[axis]) axis = 2;
+  mid = begin + (end - begin) / 2;
+  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+                   [axis](const BuildItem& x, const BuildItem& y) {
+                     return x.centroid[axis] < y.centroid[axis] ||
+                            (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
+                   });
+  return mid;
+}
+
 void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
-  nodes.reserve(2 * items.size() / kLeafSize + 2);
-  leafIds.reserve(items.size());
-  leafTris.reserve(items.size());
-  leafPlane.reserve(items.size());
-  leafBall.reserve(items.size());
-  leafNormal.reserve(items.size());
-  slotOf.assign(items.size(), -1);
-  if (!items.empty()) buildNode(items, 0, static_cast<int>(items.size()), 0);
+  Subtree tree;
+  tree.nodes.reserve(2 * items.size() / kLeafSize + 2);
+  tree.leafIds.reserve(items.size());
+  if (!items.empty()) {
+#pragma omp parallel
+#pragma omp single
+    buildNode(items, 0, static_cast<int>(items.size()), 0, tree);
+  }
+  nodes = std::move(tree.nodes);
+  leafIds = std::move(tree.leafIds);
+  fillLeaves();
   corners = std::vector<Vec3>();  // leafTris holds them now
+}
+
+// The per-leaf-triangle arrays, each slot on its own.
+void TriangleIndex::Impl::fillLeaves() {
+  const int n = static_cast<int>(leafIds.size());
+  leafTris.resize(n);
+  leafPlane.resize(n);
+  leafBall.resize(n);
+  leafNormal.resize(n);
+  slotOf.assign(n, -1);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    const int t = leafIds[i];
+    const Vec3 &a = corners[3 * t], &b = corners[3 * t + 1], &c = corners[3 * t + 2];
+    slotOf[t] = i;
+    leafTris[i] = {a, b, c};
+    leafPlane[i] = pruningNormal(a, b, c);
+    leafBall[i] = enclosingBall(a, b, c);
+    leafNormal[i] = triangleNormal(a, b, c);
+  }
 }
 
 namespace {
@@ -379,23 +433,27 @@ SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, in
 }
 
 TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<Impl>()) {
-  const size_t n = soup.triangles.size();
-  impl_->corners.resize(3 * n);
-  std::vector<BuildItem> items(n);
-  Box all;
-  for (size_t t = 0; t < n; ++t) {
-    Box b;
-    for (int k = 0; k < 3; ++k) {
-      const int v = soup.triangles[t][k];
-      if (v < 0 || static_cast<size_t>(v) >= soup.positions.size())
+  const int n = static_cast<int>(soup.triangles.size());
+  const int nv = static_cast<int>(soup.positions.size());
+  for (int t = 0; t < n; ++t)
+    for (int v : soup.triangles[t])
+      if (v < 0 || v >= nv)
         throw Error(Error::Kind::Runtime, "", "TriangleIndex: triangle " + std::to_string(t) + " indexes vertex " +
                                                   std::to_string(v) + " out of range");
-      impl_->corners[3 * t + k] = soup.positions[v];
-      b.grow(soup.positions[v]);
+  impl_->corners.resize(3 * static_cast<size_t>(n));
+  std::vector<BuildItem> items(n);
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < n; ++t) {
+    Box b;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = soup.positions[soup.triangles[t][k]];
+      impl_->corners[3 * static_cast<size_t>(t) + k] = p;
+      b.grow(p);
     }
-    items[t] = {b, 0.5 * (b.lo + b.hi), static_cast<int>(t)};
-    all.grow(b);
+    items[t] = {b, 0.5 * (b.lo + b.hi), t};
   }
+  Box all;
+  for (const BuildItem& it : items) all.grow(it.box);
   if (n > 0)
     impl_->sceneScale = std::max(all.lo.cwiseAbs().maxCoeff(), all.hi.cwiseAbs().maxCoeff()) + (all.hi - all.lo).norm();
   impl_->build(items);
@@ -413,6 +471,21 @@ void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<dou
 SurfacePoint detail::TriangleIndexAccess::closestAmong(const TriangleIndex& index, const Vec3& p, const int* ids,
                                                       int count, const double* from, double moved, int first) {
   return index.impl_->closestAmong(p, ids, count, from, moved, first);
+}
+
+std::uint64_t detail::TriangleIndexAccess::layoutHash(const TriangleIndex& index) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto add = [&](const void* data, size_t bytes) {
+    for (size_t i = 0; i < bytes; ++i) h = (h ^ static_cast<const unsigned char*>(data)[i]) * 0x100000001b3ull;
+  };
+  for (const Node& n : index.impl_->nodes) {
+    add(n.lo, sizeof n.lo);
+    add(n.hi, sizeof n.hi);
+    add(&n.first, sizeof n.first);
+    add(&n.count, sizeof n.count);
+  }
+  add(index.impl_->leafIds.data(), index.impl_->leafIds.size() * sizeof(int));
+  return h;
 }
 
 size_t TriangleIndex::size() const { return impl_->slotOf.size(); }

@@ -2,6 +2,8 @@
 // Internal to the library: the TriangleIndex queries that serve only the solver's
 // per-particle triangle lists (SurfaceTracker, the SPH collision pass).
 
+#include <cstdint>
+
 #include "hatch/geometry/triangle_index.h"
 
 namespace hatch::detail {
@@ -10,6 +12,8 @@ struct TriangleIndexAccess {
   static SurfacePoint closestAmong(const TriangleIndex& index, const Vec3& p, const int* ids, int count,
                                    const double* from, double moved, int first);
   static void prefetch(const TriangleIndex& index, int t);
+  // FNV-1a 64 of the hierarchy's layout (node boxes, links, leaf order): for tests.
+  static std::uint64_t layoutHash(const TriangleIndex& index);
 };
 
 // index.closest(p) over the listed triangles, and `first` when given (>= 0; measured first,

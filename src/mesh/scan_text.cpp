@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include <fast_float/fast_float.h>
+#include <omp.h>
 
 #include "hatch/core/error.h"
 #include "scan.h"
@@ -137,14 +138,19 @@ long long objCornerIndex(const std::string& path, std::string_view token, size_t
 
 }  // namespace
 
-Scan scanObj(const std::string& path, std::string_view bytes) {
-  requireText(path, bytes, "OBJ");
-  Scan scan;
-  scan.positions.reserve(bytes.size() / 80);  // about 30 bytes a vertex, two faces of 25 a vertex
-  scan.corners.reserve(bytes.size() / 8);
-  scan.faceStart.reserve(bytes.size() / 25);
-  struct Pending { long long index; size_t face; long line; };
-  std::vector<Pending> forward;  // positive indices beyond the vertices read so far
+namespace {
+
+// The OBJ records of `bytes` (whole lines) appended to `scan`, indices 0-based; a
+// negative (relative) index sets `relative`; a positive index beyond the vertices read
+// so far is kept in `forward` to be checked at the end.
+struct PendingIndex {
+  long long index;
+  size_t face;
+  long line;
+};
+
+void scanObjLines(const std::string& path, std::string_view bytes, Scan& scan, std::vector<PendingIndex>& forward,
+                  bool& relative) {
   LineReader reader(bytes);
   std::string_view line;
   std::vector<std::string_view> tokens;
@@ -163,15 +169,88 @@ Scan scanObj(const std::string& path, std::string_view bytes) {
         const long long n = static_cast<long long>(scan.vertices);
         if (index < 0 && -index > n) indexOutOfRange(path, scan.faces, index, scan.vertices, ln);
         if (index > n) forward.push_back({index, scan.faces, ln});
+        relative = relative || index < 0;
         // 0-based; a forward index is checked below, before it is used.
         scan.corners.push_back(static_cast<int>(index < 0 ? n + index : std::min<long long>(index - 1, INT32_MAX)));
       }
       ++scan.faces;
     }
   }
+}
+
+Scan scanObjSequential(const std::string& path, std::string_view bytes) {
+  requireText(path, bytes, "OBJ");
+  Scan scan;
+  scan.positions.reserve(bytes.size() / 80);  // about 30 bytes a vertex, two faces of 25 a vertex
+  scan.corners.reserve(bytes.size() / 8);
+  scan.faceStart.reserve(bytes.size() / 25);
+  std::vector<PendingIndex> forward;
+  bool relative = false;
+  scanObjLines(path, bytes, scan, forward, relative);
   scan.endFaces();
-  for (const Pending& p : forward)
+  for (const PendingIndex& p : forward)
     if (p.index > static_cast<long long>(scan.vertices)) indexOutOfRange(path, p.face, p.index, scan.vertices, p.line);
+  return scan;
+}
+
+// Pieces of `bytes` ending at line ends, about equal.
+std::vector<std::string_view> linePieces(std::string_view bytes, int count) {
+  std::vector<std::string_view> pieces;
+  size_t begin = 0;
+  for (int k = 1; k <= count && begin < bytes.size(); ++k) {
+    size_t end = k == count ? bytes.size() : std::max(begin, bytes.size() / count * k);
+    end = end >= bytes.size() ? bytes.size() : bytes.find('\n', end);
+    end = end == std::string_view::npos ? bytes.size() : end + 1;
+    pieces.push_back(bytes.substr(begin, end - begin));
+    begin = end;
+  }
+  return pieces;
+}
+
+bool isBinary(std::string_view bytes) {
+  return std::any_of(bytes.begin(), bytes.end(), [](char ch) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    return c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r';
+  });
+}
+
+}  // namespace
+
+// Large files are scanned in pieces of whole lines, one per thread, and joined in file
+// order: the same Scan as one pass. Relative indices, forward references past the end
+// and every error are left to the single pass, which reports them with the file's own
+// line, vertex and face numbers.
+Scan scanObj(const std::string& path, std::string_view bytes) {
+  const int threads = omp_get_max_threads();
+  if (threads < 2 || bytes.size() < (size_t(1) << 20)) return scanObjSequential(path, bytes);
+  const std::vector<std::string_view> pieces = linePieces(bytes, threads);
+  const int np = static_cast<int>(pieces.size());
+  std::vector<Scan> part(np);
+  std::vector<char> fallBack(np, 0);
+#pragma omp parallel for schedule(static, 1)
+  for (int k = 0; k < np; ++k) {
+    std::vector<PendingIndex> forward;
+    bool relative = false, failed = isBinary(pieces[k]);
+    try {
+      if (!failed) scanObjLines(path, pieces[k], part[k], forward, relative);
+    } catch (const Error&) {
+      failed = true;
+    }
+    fallBack[k] = relative || failed;
+  }
+  if (std::find(fallBack.begin(), fallBack.end(), 1) != fallBack.end()) return scanObjSequential(path, bytes);
+  Scan scan;
+  for (const Scan& p : part) {
+    scan.positions.insert(scan.positions.end(), p.positions.begin(), p.positions.end());
+    for (size_t start : p.faceStart) scan.faceStart.push_back(scan.corners.size() + start);
+    scan.corners.insert(scan.corners.end(), p.corners.begin(), p.corners.end());
+    scan.vertices += p.vertices;
+    scan.faces += p.faces;
+  }
+  scan.endFaces();
+  const long long total = static_cast<long long>(scan.vertices);
+  if (std::any_of(scan.corners.begin(), scan.corners.end(), [&](int c) { return c >= total; }))
+    return scanObjSequential(path, bytes);
   return scan;
 }
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
-#include <unordered_set>
 
 #include <Eigen/Geometry>
 #include <opensubdiv/far/error.h>
@@ -41,15 +40,24 @@ void silenceOpenSubdiv() {
   });
 }
 
+// Distinct undirected edges: the triangle sides bucketed by their lower vertex (counting
+// sort), then the distinct upper vertices counted per bucket (a few entries each).
 long countEdges(const RefinedMesh& m) {
-  std::unordered_set<long long> edges;
-  edges.reserve(m.triangles.size() * 2);
+  const size_t nv = m.positions.size();
+  std::vector<int> start(nv + 2, 0);
   for (const Tri& f : m.triangles)
-    for (int k = 0; k < 3; ++k) {
-      const long long a = std::min(f[k], f[(k + 1) % 3]), b = std::max(f[k], f[(k + 1) % 3]);
-      edges.insert(a << 32 | b);
-    }
-  return static_cast<long>(edges.size());
+    for (int k = 0; k < 3; ++k) ++start[std::min(f[k], f[(k + 1) % 3]) + 2];
+  for (size_t v = 2; v < start.size(); ++v) start[v] += start[v - 1];
+  std::vector<int> upper(start.back());
+  for (const Tri& f : m.triangles)
+    for (int k = 0; k < 3; ++k) upper[start[std::min(f[k], f[(k + 1) % 3]) + 1]++] = std::max(f[k], f[(k + 1) % 3]);
+  long edges = 0;
+  for (size_t v = 0; v < nv; ++v) {
+    const auto lo = upper.begin() + start[v], hi = upper.begin() + start[v + 1];
+    std::sort(lo, hi);
+    edges += std::unique(lo, hi) - lo;
+  }
+  return edges;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include "hatch/core/error.h"
 #include "geometry/morton.h"
+#include "geometry/triangle_index_access.h"
 #include "brute_force.h"
 #include "support/mesh_suite.h"
 
@@ -155,6 +156,20 @@ TEST(TriangleIndex, AgreesWithBruteForceOnMeshSuite) {
 }
 
 // As documented: a NaN query gets no triangle; an infinite one, a triangle at infinite distance.
+// The build splits the top of the hierarchy into tasks: the same layout for any thread count.
+TEST(TriangleIndex, LayoutDoesNotDependOnTheThreadCount) {
+  const TriangleSoup sphere = test::icosphere(6);  // 81920 triangles: tasks down to the parallel depth
+  std::uint64_t layout[3];
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    layout[threads - 1] = detail::TriangleIndexAccess::layoutHash(TriangleIndex(sphere));
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  EXPECT_EQ(layout[0], layout[1]);
+  EXPECT_EQ(layout[0], layout[2]);
+  EXPECT_NE(layout[0], detail::TriangleIndexAccess::layoutHash(TriangleIndex(test::icosphere(5))));
+}
+
 TEST(TriangleIndex, NonFiniteQueries) {
   const TriangleSoup s = test::icosphere(1);
   const TriangleIndex index(s);

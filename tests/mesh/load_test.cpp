@@ -7,6 +7,8 @@
 #include <map>
 #include <set>
 
+#include <omp.h>
+
 #include "hatch/core/error.h"
 #include "hatch/mesh/load.h"
 #include "mesh_files.h"
@@ -285,6 +287,47 @@ TEST(LoadMesh, ExtensionIsCaseInsensitiveAndCrLfLinesRead) {
     EXPECT_EQ(got.triangles.size(), 80u) << name;
     EXPECT_EQ(got.positions.size(), 42u) << name;
   }
+}
+
+// Files of a megabyte and more are scanned in pieces, one per thread: the same soup with
+// one thread and two, relative indices too, and an error late in the file names the
+// same line and record either way.
+TEST(LoadMesh, LargeObjReadsTheSameWithOneAndTwoThreads) {
+  const TriangleSoup s = icosphere(6);  // 40962 vertices, 81920 faces: about 2.3 MB as OBJ
+  const std::string dir = tempDir("mesh-large-obj");
+  const std::string abs = objText(s.positions, polygonsOf(s), false);
+  ASSERT_GT(abs.size(), size_t(1) << 21);
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"abs.obj", abs}, {"rel.obj", objText(s.positions, polygonsOf(s), true)}};
+  for (const auto& [name, bytes] : files) {
+    const std::string path = writeFixture(dir, name, bytes);
+    omp_set_num_threads(1);
+    const TriangleSoup one = loadMesh(path);
+    omp_set_num_threads(2);
+    expectSameSoup(one, loadMesh(path), name);
+    expectSameSoup(s, one, name);
+  }
+  std::string badBytes = abs, lateBytes = abs;
+  badBytes += "v 1 2 x\nf 1 2 3\n";
+  lateBytes += "f 1 2 40963\n";
+  const std::string bad = writeFixture(dir, "bad.obj", badBytes), late = writeFixture(dir, "late.obj", lateBytes);
+  for (const std::string& path : {bad, late}) {
+    std::string message[2];
+    for (int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      try {
+        loadMesh(path);
+        ADD_FAILURE() << path << " loaded";
+      } catch (const Error& e) {
+        message[threads - 1] = e.what();
+      }
+    }
+    EXPECT_EQ(message[0], message[1]);
+    // A comment line, 40962 vertex lines and 81920 face lines come before the bad line.
+    EXPECT_NE(message[0].find(path == bad ? ":122884: vertex 40962" : ":122884: face 81920"), std::string::npos)
+        << message[0];
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }
 
 TEST(LoadMesh, ObjExtrasAndOffVariantsRead) {
