@@ -16,6 +16,15 @@ if(HATCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(HATCH_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only; scripts/fuzz.sh)" OFF)
+if(HATCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HATCH_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # The project's code is instrumented for coverage; the executables link libFuzzer (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Dependencies: Debian packages only (../shared/DEPENDENCIES.md for the pitfalls).
@@ -58,6 +67,8 @@ add_executable(hatch app/main.cpp app/options.cpp app/batch_options.cpp app/batc
 target_link_libraries(hatch PRIVATE hatch::hatch hatch_compare CLI11::CLI11 hatch_warnings)
 target_compile_definitions(hatch PRIVATE HATCH_VERSION="${PROJECT_VERSION}"
   HATCH_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_subdirectory(fuzz)  # the fuzz targets' bodies; with HATCH_FUZZ, the libFuzzer executables
 
 if(HATCH_BUILD_TESTS)
   enable_testing()

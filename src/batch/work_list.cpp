@@ -83,7 +83,9 @@ std::vector<InputFile> collectInputs(const std::vector<std::string>& args) {
 }
 
 std::vector<ViewAngles> turntable(int k, const ViewAngles& first) {
-  if (k < 1) usageError("--turntable must be >= 1");
+  // Views are named to 0.01 degree (viewSuffix): more than 36000 would share names.
+  if (k < 1 || k > kMaxTurntableViews)
+    usageError("--turntable must be in 1.." + std::to_string(kMaxTurntableViews) + ", got " + std::to_string(k));
   std::vector<ViewAngles> views;
   for (int i = 0; i < k; ++i) views.push_back({first.azimuthDeg + 360.0 * i / k, first.elevationDeg});
   return views;

@@ -52,6 +52,13 @@ TEST(Limits, ParticlesBeyondMemoryAreAUsageError) {
                 "of memory", dir);
 }
 
+TEST(Limits, ATurntableOfMoreViewsThanNamesIsAUsageError) {
+  const std::string dir = test::tempDir("limits");
+  expectRefused(test::dataPath("spot.obj") + " -o " + dir + "/turn/ --turntable 2000000000", 2,
+                "--turntable must be in 1..36000, got 2000000000", dir);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/turn"));
+}
+
 TEST(Limits, APageTooLargeForTheDepthBufferIsRefusedBeforeLoading) {
   const std::string dir = test::tempDir("limits");
   // The model does not exist: the page is refused before anything is read.

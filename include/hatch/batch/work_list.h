@@ -29,8 +29,10 @@ struct ViewAngles {
   double azimuthDeg = 30, elevationDeg = 20;
 };
 
+inline constexpr int kMaxTurntableViews = 36000;  // one view per 0.01 degree, the names' resolution
+
 // K azimuths evenly spaced over the full turn from `first`'s, at its elevation.
-// Throws Error(Usage) unless k >= 1.
+// Throws Error(Usage) unless 1 <= k <= kMaxTurntableViews, before allocating.
 std::vector<ViewAngles> turntable(int k, const ViewAngles& first);
 
 // "-azAAA-elEE": the azimuth reduced to [0, 360) and zero-padded to 3 integer
