@@ -190,6 +190,9 @@ void definePlotterOptions(CLI::App& app, CliOptions& o) {
                  "plotter's envelope (default: none, --size)")->excludes(app.get_option("--size"));
   app.add_option("--split-ink", o.splitInk, "Cut each pen's layer into consecutive parts drawing at most this much "
                  "ink, m or mm (50m, 10m, 500mm; default: no cut)");
+  app.add_option("--pens-by", o.pensBy, "Hatch, cross and silhouette pens per OBJ material (usemtl), OBJ group "
+                 "(g/o) or face colour (PLY red/green/blue, OBJ material Kd) (default: one set of pens)")
+      ->check(CLI::IsMember({"material", "group", "color"}));
   app.add_flag("--preview-travel", o.previewTravel, "PDF/PNG: draw the pen-up moves, thin and pink, over the strokes");
 }
 
@@ -247,6 +250,9 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   p.plotter = plotterFor(o);
   p.page = pageFor(o, p.plotter);
   if (!o.splitInk.empty()) p.splitInkMm = hatch::parseInkLength(o.splitInk);
+  p.partsBy = o.pensBy == "material" ? hatch::PartsBy::Material
+              : o.pensBy == "group"  ? hatch::PartsBy::Group
+              : o.pensBy == "color"  ? hatch::PartsBy::Color : hatch::PartsBy::None;
   if (!o.light.empty()) {
     p.illustration.light = parseVec3(o.light, "--light");
     if (p.illustration.light->norm() == 0) hatch::usageError("--light: the direction must not be zero");

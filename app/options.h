@@ -24,7 +24,7 @@ struct CliOptions {
   std::string tone = "continuous";
   std::string layers = "outline,hatch,cross,silhouette";
   BatchCli batch;
-  std::string plotter, paper, splitInk;      // empty: not given
+  std::string plotter, paper, splitInk, pensBy;  // empty: not given
   std::vector<std::string> plotterDirs;      // where a --plotter NAME is looked up, in order
 };
 

@@ -18,6 +18,7 @@
 #include "hatch/draw/paths.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/illustrate.h"
+#include "hatch/mesh/load.h"
 #include "hatch/plot/plotter.h"
 #include "hatch/seed/seed.h"
 #include "hatch/sph/solver.h"
@@ -45,6 +46,7 @@ struct RenderParams {
   int frames = 0;                    // > 0: call onFrame after every `frames` solver steps
   std::optional<PlotterProfile> plotter;  // set: --stats gets the "plot" estimate (plot/plot_time.h)
   double splitInkMm = 0;             // > 0: each layer cut into parts of at most this much ink, mm
+  PartsBy partsBy = PartsBy::None;   // --pens-by: hatch, cross, silhouette pens per model part (illustrate/parts.h)
   std::string title;                 // written into the drawing (model name)
 };
 

@@ -1,4 +1,4 @@
 hatch_module(illustrate SOURCES
   cross_field.cpp tone.cpp stroke_visibility.cpp strokes.cpp drawing_grid.cpp
-  paper_strokes.cpp hatch_lines.cpp illustrate.cpp
+  paper_strokes.cpp hatch_lines.cpp illustrate.cpp parts.cpp
   DEPS hatch_core hatch_mesh hatch_geometry hatch_draw hatch_view hatch_sph nanoflann::nanoflann OpenMP::OpenMP_CXX)

@@ -1,5 +1,5 @@
 hatch_module(mesh
-  SOURCES load.cpp scan_text.cpp scan_ply.cpp scan_stl.cpp triangulate.cpp weld.cpp
+  SOURCES load.cpp parts.cpp scan_text.cpp scan_ply.cpp scan_stl.cpp triangulate.cpp weld.cpp
   DEPS hatch_core)
 # The scanners parse numbers with fast_float (header-only).
 target_link_libraries(hatch_mesh PRIVATE FastFloat::fast_float)

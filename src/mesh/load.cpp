@@ -16,6 +16,7 @@
 #include "hatch/core/error.h"
 #include "hash.h"
 #include "hatch/core/hash.h"
+#include "parts.h"
 #include "scan.h"
 
 namespace hatch {
@@ -126,7 +127,9 @@ class TriangleSet {
 
 // Triangulates the scan's faces and keeps each triangle that is not degenerate and
 // (with `dropDuplicates`) not a repeat of an earlier one (same three indices, any order).
-std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, LoadReport& r) {
+// With `parts` (one per face), each kept triangle's face part goes to `triangleParts`.
+std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, LoadReport& r,
+                                const std::vector<int>* parts = nullptr, std::vector<int>* triangleParts = nullptr) {
   const std::vector<Vec3>& p = scan.positions;
   std::vector<Tri> out, tris, sortedKept;
   out.reserve(scan.faces);
@@ -161,9 +164,25 @@ std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, L
         sortedKept.push_back(key);
       }
       out.push_back(t);
+      if (parts) triangleParts->push_back((*parts)[f]);
     }
   }
   return out;
+}
+
+// Parts whose every face was dropped (degenerate or duplicate) go; the others keep
+// their order.
+void dropEmptyParts(TriangleSoup& soup) {
+  std::vector<int> renumber(soup.parts.size(), -1);
+  for (int p : soup.triangleParts) renumber[static_cast<size_t>(p)] = 0;
+  std::vector<MeshPart> kept;
+  for (size_t p = 0; p < soup.parts.size(); ++p) {
+    if (renumber[p] < 0) continue;
+    renumber[p] = static_cast<int>(kept.size());
+    kept.push_back(std::move(soup.parts[p]));
+  }
+  for (int& p : soup.triangleParts) p = renumber[static_cast<size_t>(p)];
+  soup.parts = std::move(kept);
 }
 
 }  // namespace
@@ -184,7 +203,14 @@ TriangleSoup loadMesh(const std::string& path, LoadReport* report, const LoadPar
   r.verticesRead = info.positions.size();
   r.facesRead = info.faces;
   TriangleSoup soup;
-  soup.triangles = buildTriangles(info, options.dropDuplicates, r);
+  if (options.partsBy == PartsBy::None) {
+    soup.triangles = buildTriangles(info, options.dropDuplicates, r);
+  } else {
+    detail::FaceParts parts = detail::faceParts(path, info, options.partsBy);
+    soup.triangles = buildTriangles(info, options.dropDuplicates, r, &parts.face, &soup.triangleParts);
+    soup.parts = std::move(parts.parts);
+    dropEmptyParts(soup);
+  }
   soup.positions = std::move(info.positions);
   if (soup.triangles.empty())
     failInput(path, "no faces (all " + std::to_string(info.faces) + " faces are degenerate or duplicates)");

@@ -7,6 +7,7 @@
 // every face as the file's vertex indices (0-based, OBJ's relative ones resolved).
 // No other reader is involved: the file is parsed once.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -26,6 +27,15 @@ struct Scan {
   std::vector<Vec3> positions;      // exact coordinates in file order (STL: float values)
   std::vector<int> corners;         // the vertex indices of every face, face after face
   std::vector<size_t> faceStart;    // face f is corners[faceStart[f] .. faceStart[f + 1])
+  // What the file says about parts of the model (--pens-by; parts.cpp). Recorded
+  // only where the file has them, so a file without costs nothing per face.
+  struct NamedRun {
+    size_t firstFace;  // the name holds from this face on, up to the next run
+    std::string name;
+  };
+  std::vector<NamedRun> materialRuns, groupRuns, objectRuns;  // OBJ usemtl, g, o
+  std::vector<std::string> materialLibraries;                 // OBJ mtllib, as written
+  std::vector<std::array<unsigned char, 3>> faceColors;        // PLY face red, green, blue; empty: none
 
   void beginFace() { faceStart.push_back(corners.size()); }
   void endFaces() { faceStart.push_back(corners.size()); }  // after the last face

@@ -3,6 +3,7 @@
 // or a truncated binary body is reported with its line or byte offset.
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cfloat>
 #include <cmath>
@@ -40,7 +41,20 @@ struct PlyHeader {
   int vertexElement = -1, faceElement = -1;
   int xyz[3] = {-1, -1, -1};  // property indices of x, y, z in the vertex element
   int indices = -1;           // property index of vertex_indices in the face element
+  int rgb[3] = {-1, -1, -1};  // property indices of the face colour (red, green, blue); -1: none
+  // Which colour channel face property q holds (0, 1, 2), or -1.
+  int channel(size_t q) const {
+    for (int c = 0; c < 3; ++c)
+      if (rgb[c] == static_cast<int>(q)) return c;
+    return -1;
+  }
 };
+
+// A colour channel as a byte: integer types hold 0..255, floating-point ones 0..1.
+unsigned char colorByte(double value, PlyType type) {
+  const double v = type == PlyType::Float32 || type == PlyType::Float64 ? 255.0 * value : value;
+  return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 255.0)));
+}
 
 bool parsePlyType(std::string_view name, PlyType& type) {
   static const std::pair<const char*, PlyType> names[] = {
@@ -112,9 +126,15 @@ void locateProperties(const std::string& path, PlyHeader& h) {
     failInput(path, "PLY vertex element lacks an x, y or z property", h.bodyLine);
   if (h.faceElement < 0) return;  // no faces: scanPly says so after checking the counts
   const auto& fp = h.elements[h.faceElement].properties;
-  for (size_t p = 0; p < fp.size(); ++p)
+  static const char* const kChannels[2][3] = {{"red", "green", "blue"}, {"diffuse_red", "diffuse_green", "diffuse_blue"}};
+  for (size_t p = 0; p < fp.size(); ++p) {
     if (fp[p].isList && (fp[p].name == "vertex_indices" || fp[p].name == "vertex_index"))
       h.indices = static_cast<int>(p);
+    for (const auto& names : kChannels)
+      for (int c = 0; c < 3; ++c)
+        if (!fp[p].isList && fp[p].name == names[c]) h.rgb[c] = static_cast<int>(p);
+  }
+  if (h.rgb[0] < 0 || h.rgb[1] < 0 || h.rgb[2] < 0) h.rgb[0] = h.rgb[1] = h.rgb[2] = -1;  // all three or none
   if (h.indices < 0) failInput(path, "PLY face element lacks a vertex_indices list", h.bodyLine);
 }
 
@@ -172,8 +192,10 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
                   ln + 1);
       size_t k = 0;
       Vec3 p = Vec3::Zero();
+      std::array<unsigned char, 3> rgb{0, 0, 0};
       for (size_t q = 0; q < el.properties.size(); ++q) {
         const PlyProperty& prop = el.properties[q];
+        const int channel = isFace && h.rgb[0] >= 0 ? h.channel(q) : -1;
         long long n = 1;
         if (prop.isList && (k >= t.size() || !parseInt(t[k++], n) || n < 0 || n > static_cast<long long>(t.size() - k)))
           failInput(path, recordName(el, i) + ": bad list length for '" + prop.name + "'", ln);
@@ -192,8 +214,10 @@ void scanAsciiBody(const std::string& path, std::string_view bytes, const PlyHea
             failInput(path, "face " + std::to_string(i) + ": vertex index " + std::string(t[k]) + " out of range (" +
                                 std::to_string(nv) + " vertices)", ln);
           if (isIndices) scan.corners.push_back(static_cast<int>(value));
+          if (channel >= 0) rgb[channel] = colorByte(value, prop.type);
         }
       }
+      if (isFace && h.rgb[0] >= 0) scan.faceColors.push_back(rgb);
       if (k != t.size())
         failInput(path,
                   recordName(el, i) + ": expected " + std::to_string(k) + " values, found " + std::to_string(t.size()),
@@ -240,8 +264,10 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
     const bool isVertex = static_cast<int>(e) == h.vertexElement, isFace = static_cast<int>(e) == h.faceElement;
     for (unsigned long long i = 0; i < el.count; ++i) {
       Vec3 p = Vec3::Zero();
+      std::array<unsigned char, 3> rgb{0, 0, 0};
       for (size_t q = 0; q < el.properties.size(); ++q) {
         const PlyProperty& prop = el.properties[q];
+        const int channel = isFace && h.rgb[0] >= 0 ? h.channel(q) : -1;
         double n = 1;
         if (prop.isList) {
           if (bytes.size() - pos < typeSize(prop.countType)) truncated(path, bytes, el, i);
@@ -255,8 +281,9 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
         const bool isIndices = isFace && static_cast<int>(q) == h.indices;
         if (isIndices) scan.beginFace();
         for (size_t c = 0; c < static_cast<size_t>(n); ++c, pos += size) {
-          if (!isVertex && !isIndices) continue;
+          if (!isVertex && !isIndices && channel < 0) continue;
           const double value = readBinary(bytes, pos, prop.type, big);
+          if (channel >= 0) rgb[channel] = colorByte(value, prop.type);
           for (int a = 0; a < 3 && isVertex && !prop.isList; ++a)
             if (h.xyz[a] == static_cast<int>(q)) {
               if (!std::isfinite(value) || std::abs(value) > FLT_MAX)  // the token only for the message
@@ -272,6 +299,7 @@ void scanBinaryBody(const std::string& path, std::string_view bytes, const PlyHe
         }
       }
       if (isVertex) scan.positions.push_back(p);
+      if (isFace && h.rgb[0] >= 0) scan.faceColors.push_back(rgb);
     }
   }
 }

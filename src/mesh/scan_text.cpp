@@ -92,6 +92,15 @@ std::string_view stripComment(std::string_view line) {
   return hash == std::string_view::npos ? line : line.substr(0, hash);
 }
 
+// The text after the keyword tokens[0] (names may hold spaces), trimmed; "" if none.
+std::string_view restOfLine(std::string_view line, const std::vector<std::string_view>& tokens) {
+  if (tokens.size() < 2) return {};
+  const std::string_view& last = tokens.back();
+  const size_t begin = static_cast<size_t>(tokens[1].data() - line.data());
+  const size_t end = static_cast<size_t>(last.data() + last.size() - line.data());
+  return line.substr(begin, end - begin);
+}
+
 // Parses coordinates tokens[first .. first+3) of vertex `vertex` and checks any
 // extra tokens (w, colours) are numbers. Returns the position.
 Vec3 parseVertex(const std::string& path, const std::vector<std::string_view>& tokens, size_t first,
@@ -174,6 +183,11 @@ void scanObjLines(const std::string& path, std::string_view bytes, Scan& scan, s
         scan.corners.push_back(static_cast<int>(index < 0 ? n + index : std::min<long long>(index - 1, INT32_MAX)));
       }
       ++scan.faces;
+    } else if (tokens[0] == "usemtl" || tokens[0] == "g" || tokens[0] == "o") {
+      auto& runs = tokens[0] == "usemtl" ? scan.materialRuns : tokens[0] == "g" ? scan.groupRuns : scan.objectRuns;
+      runs.push_back({scan.faces, std::string(restOfLine(stripComment(line), tokens))});
+    } else if (tokens[0] == "mtllib") {
+      scan.materialLibraries.emplace_back(restOfLine(stripComment(line), tokens));
     }
   }
 }

@@ -1,12 +1,17 @@
 // HPGL for older pen plotters (HP 7475A and its kin), from the same ordered
 // strokes as the SVG.
 //
-// Coordinates: plotter units of 0.025 mm (40 per mm), integers. The HP 7475A puts
-// its origin at the lower-left corner of the paper with X along the bottom edge and
-// Y upward, so a drawing point (x, y) in mm (y down from the top-left corner) goes
-// to X = round(40 x), Y = round(40 (H - y)) with H the page height: the page keeps
-// its orientation and its lower-left corner lands on the plotter's origin. (An A4
-// or letter page is loaded landscape on a 7475A: give hatch a landscape page.)
+// Coordinates: plotter units of 0.025 mm (40 per mm), integers. The HP 7475A takes
+// its paper landscape only (A4, letter, A3 and tabloid all feed long edge along X)
+// and puts its origin at the lower-left corner with X along the bottom edge and Y
+// upward. A drawing point (x, y) in mm (y down from the top-left corner) goes to
+//   landscape page (W >= H): X = round(40 x), Y = round(40 (H - y)), H the page height:
+//                            the page as it is, its lower-left corner on the origin;
+//   portrait page (H > W):   X = round(40 y), Y = round(40 x): the page turned a
+//                            quarter turn counterclockwise onto the landscape sheet (its
+//                            top edge along the sheet's left edge, its top-left corner
+//                            on the origin), not mirrored; turn the sheet a quarter
+//                            turn clockwise to read it upright.
 //
 // Commands: IN; then per layer SP<pen>; per stroke PU to its start and PD through
 // its points (points that round to the same plotter unit are sent once; a dot is
@@ -33,11 +38,17 @@ void appendPoint(std::string& out, const PlotterPoint& p) {
   out += std::to_string(p.y);
 }
 
-void appendStroke(std::string& out, const Stroke& s, double unitsPerDrawingUnit, double height) {
-  auto toPlotter = [&](const Vec2& q) {
-    return PlotterPoint{std::llround(q.x() * unitsPerDrawingUnit),
-                        std::llround((height - q.y()) * unitsPerDrawingUnit)};
-  };
+// Drawing point -> plotter units (the mapping above).
+struct PlotterAxes {
+  double unitsPerDrawingUnit, height;
+  bool portrait;
+  PlotterPoint operator()(const Vec2& q) const {
+    if (portrait) return {std::llround(q.y() * unitsPerDrawingUnit), std::llround(q.x() * unitsPerDrawingUnit)};
+    return {std::llround(q.x() * unitsPerDrawingUnit), std::llround((height - q.y()) * unitsPerDrawingUnit)};
+  }
+};
+
+void appendStroke(std::string& out, const Stroke& s, const PlotterAxes& toPlotter) {
   PlotterPoint last = toPlotter(s.points.front());
   out += "PU";
   appendPoint(out, last);
@@ -58,14 +69,15 @@ void appendStroke(std::string& out, const Stroke& s, double unitsPerDrawingUnit,
 
 std::string hpglString(const Drawing& drawing) {
   detail::checkPage(drawing);
-  const double unitsPerDrawingUnit = inchesPerUnit(drawing.unit) * 25.4 * kUnitsPerMm;
+  const PlotterAxes axes{inchesPerUnit(drawing.unit) * 25.4 * kUnitsPerMm, drawing.height,
+                         drawing.height > drawing.width};
   std::string out = "IN;\n";
   for (const Layer& layer : drawing.layers) {
     out += "SP" + std::to_string(layer.pen) + ";\n";
     for (const Stroke& s : layer.strokes) {
       if (s.points.size() < 2) continue;
       detail::checkStroke(s, layer);
-      appendStroke(out, s, unitsPerDrawingUnit, drawing.height);
+      appendStroke(out, s, axes);
     }
   }
   out += "PU;SP0;\n";

@@ -72,6 +72,12 @@ std::vector<std::vector<Stroke>> partition(std::vector<Stroke> strokes, double m
 
 }  // namespace
 
+std::string partLetters(size_t index) {
+  std::string letters;
+  for (size_t n = index + 1; n > 0; n = (n - 1) / 26) letters.insert(letters.begin(), static_cast<char>('A' + (n - 1) % 26));
+  return letters;
+}
+
 void splitInk(Drawing& drawing, double maxInk) {
   if (!(std::isfinite(maxInk) && maxInk > 0)) throw Error(Error::Kind::Usage, "", "--split-ink must be positive");
   std::vector<Layer> out;
@@ -84,7 +90,7 @@ void splitInk(Drawing& drawing, double maxInk) {
     }
     for (size_t i = 0; i < parts.size(); ++i) {
       Layer part = layer;
-      part.name += " (" + std::to_string(i + 1) + "/" + std::to_string(parts.size()) + ")";
+      part.name += " (" + partLetters(i) + " of " + partLetters(parts.size() - 1) + ")";
       part.strokes = std::move(parts[i]);
       out.push_back(std::move(part));
     }

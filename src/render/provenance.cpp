@@ -113,6 +113,8 @@ void addOutlineAndLayers(Tokens& t, const RenderParams& p) {
   t.add("outline.creaseAngle", o.creaseAngleDeg);
   t.add("minStroke", p.minStroke);
   t.add("splitInkMm", p.splitInkMm);
+  static const char* const kPartsBy[] = {"none", "material", "group", "color"};
+  t.add("pensBy", std::string(kPartsBy[static_cast<int>(p.partsBy)]));
   std::string layers;
   for (LayerRole r : p.layers) layers += (layers.empty() ? "" : ",") + std::string(layerName(r));
   t.add("layers", layers);

@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "hatch/core/error.h"
+#include "hatch/illustrate/parts.h"
 #include "hatch/mesh/load.h"
 #include "hatch/mesh/weld.h"
 #include "hatch/plot/plot_time.h"
@@ -110,8 +111,22 @@ Json pathJson(const PathStats& s) {
   return j;
 }
 
+// The pens in order: outline, then hatch, cross and silhouette, or those three for
+// each part of the model (--pens-by, illustrate/parts.h).
+std::vector<Layer> penLayers(const RenderParams& p, const Scene& scene, Illustration ill) {
+  std::vector<Layer> layers = {scene.outline};
+  if (p.partsBy == PartsBy::None || scene.soup.parts.empty()) {  // a model prepared without parts
+    for (Layer* l : {&ill.hatch, &ill.cross, &ill.silhouette}) layers.push_back(std::move(*l));
+    return layers;
+  }
+  for (Layer& l : layersByPart(std::move(ill), scene.soup, scene.depth, p.minStroke * unitsPerMm(p.page)))
+    layers.push_back(std::move(l));
+  return layers;
+}
+
 // Strokes -> the drawing: layers picked, merged, short fragments dropped, ordered.
 Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Json* stats) {
+  const Json illustrationStats = ill.stats;
   Drawing drawing;
   drawing.width = p.page.width;
   drawing.height = p.page.height;
@@ -121,14 +136,10 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
   PathParams paths;
   paths.minLength = p.minStroke * unitsPerMm(p.page);
   paths.mergeTolerance = 0.05 * unitsPerMm(p.page);
-  Layer* layers[] = {nullptr, nullptr, &ill.hatch, &ill.cross, &ill.silhouette};
-  Layer outline = scene.outline;
-  layers[1] = &outline;
   Json perLayer = Json::object();
   PathStats total;
-  for (int pen = 1; pen <= 4; ++pen) {
-    Layer& layer = *layers[pen];
-    if (!wanted(p, static_cast<LayerRole>(pen))) continue;
+  for (Layer& layer : penLayers(p, scene, std::move(ill))) {
+    if (!wanted(p, layer.role)) continue;
     Json j = Json::object();
     j["before"] = pathJson(measurePaths(layer));
     optimizePaths(layer, paths);
@@ -143,7 +154,7 @@ Drawing assemble(const RenderParams& p, const Scene& scene, Illustration ill, Js
   if (stats) {
     (*stats)["layers"] = perLayer;
     (*stats)["total"] = pathJson(total);
-    (*stats)["illustration"] = ill.stats;
+    (*stats)["illustration"] = illustrationStats;
   }
   return drawing;
 }
@@ -222,6 +233,11 @@ Json inputJson(const TriangleSoup& soup, const LoadReport& r) {
   dropped["degenerate"] = r.degenerateDropped;
   dropped["duplicate"] = r.duplicateDropped;
   j["faces_dropped"] = dropped;
+  if (!soup.parts.empty()) {
+    Json parts = Json::array();
+    for (const MeshPart& part : soup.parts) parts.push(part.name);
+    j["parts"] = parts;
+  }
   return j;
 }
 
@@ -238,7 +254,9 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
 
   // Load mesh: a soup, every face kept
   LoadReport loaded;
-  TriangleSoup soup = loadMesh(modelPath, &loaded);
+  LoadParams loadParams;
+  loadParams.partsBy = params.partsBy;
+  TriangleSoup soup = loadMesh(modelPath, &loaded, loadParams);
   stats["input"] = inputJson(soup, loaded);
   if (loaded.degenerateDropped + loaded.duplicateDropped > 0)
     logWarn(log, modelPath + ": " + describeDrops(loaded));

@@ -161,7 +161,7 @@ ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, 
   if (control.triangles.empty())
     throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
   RefinedMesh refined = detail::loopRefineControl(control, uniformLoopLevel(control, params.particles, totalArea));
-  const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles)};
+  const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles), {}, {}};
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
   const detail::AreaSamples cand = detail::sampleByArea(fine, count, params.seed);
   const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, cand.area, params.seed);

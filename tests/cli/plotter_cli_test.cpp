@@ -7,6 +7,8 @@
 #include <sstream>
 
 #include "cli_run.h"
+#include "hatch/plot/split_ink.h"
+#include "svg_layers.h"
 #include "mesh_suite.h"
 
 namespace hatch {
@@ -19,56 +21,11 @@ using test::hatch;
 using test::lines;
 using test::slurp;
 using test::writeText;
+using test::Polyline;
+using test::SvgLayer;
+using test::svgLayers;
 
 const char* kFast = " --particles 1500 --steps 5";
-
-struct Polyline {
-  std::vector<std::array<double, 2>> points;
-  double length() const {
-    double l = 0;
-    for (size_t i = 1; i < points.size(); ++i)
-      l += std::hypot(points[i][0] - points[i - 1][0], points[i][1] - points[i - 1][1]);
-    return l;
-  }
-};
-
-struct SvgLayer {
-  std::string label;
-  std::vector<Polyline> strokes;
-  double ink() const {
-    double l = 0;
-    for (const Polyline& s : strokes) l += s.length();
-    return l;
-  }
-};
-
-// The layers of one of our SVGs: label and the points of each <path d="M x y L x y ...">
-// (read with find, not std::regex, whose matching recurses per character of a long path).
-std::vector<SvgLayer> svgLayers(const std::string& svg) {
-  std::vector<SvgLayer> layers;
-  const std::string label = "inkscape:label=\"", path = " d=\"";
-  for (size_t at = 0;;) {
-    const size_t l = svg.find(label, at), d = svg.find(path, at);
-    if (l == std::string::npos && d == std::string::npos) break;
-    if (l < d) {
-      const size_t start = l + label.size(), end = svg.find('"', start);
-      layers.push_back({svg.substr(start, end - start), {}});
-      at = end;
-      continue;
-    }
-    const size_t start = d + path.size(), end = svg.find('"', start);
-    std::string body = svg.substr(start, end - start);
-    for (char& c : body)
-      if (c == 'M' || c == 'L') c = ' ';
-    std::stringstream in(body);
-    in.imbue(std::locale::classic());
-    Polyline p;
-    for (double x, y; in >> x >> y;) p.points.push_back({x, y});
-    layers.back().strokes.push_back(p);
-    at = end;
-  }
-  return layers;
-}
 
 // HPGL read back: strokes (PU start + PD points) in mm, pens selected in order.
 struct Hpgl {
@@ -180,21 +137,31 @@ TEST(CliPlotter, StatsEstimateThePlotPerLayerAndInTotal) {
   EXPECT_GT(plotStats(g.out).back().seconds, 3 * plotStats(v3.out).back().seconds);
 }
 
+// One drawing written as SVG and as HPGL, both read back.
+struct SvgAndHpgl {
+  Hpgl hpgl;
+  std::vector<SvgLayer> layers;
+  std::vector<Polyline> svgStrokes;  // of every layer, in order
+};
+SvgAndHpgl svgAndHpgl(const std::string& args, const std::string& dir) {
+  SvgAndHpgl out;
+  EXPECT_EQ(hatch(args + " -o " + dir + "/d.svg", dir).code, 0);
+  const CliRun r = hatch(args + " -o " + dir + "/d.hpgl", dir);
+  EXPECT_EQ(r.code, 0) << r.err;
+  out.hpgl = parseHpgl(slurp(dir + "/d.hpgl"));
+  out.layers = svgLayers(slurp(dir + "/d.svg"));
+  for (const SvgLayer& l : out.layers) out.svgStrokes.insert(out.svgStrokes.end(), l.strokes.begin(), l.strokes.end());
+  return out;
+}
+
 TEST(CliPlotter, HpglReadsBackAsTheSvgDrawing) {
   const std::string dir = test::tempDir("cli-plotter");
-  const std::string args = test::dataPath("spot.obj") + " --paper a4,landscape" + std::string(kFast);
-  ASSERT_EQ(hatch(args + " -o " + dir + "/s.svg", dir).code, 0);
-  const CliRun r = hatch(args + " -o " + dir + "/s.hpgl", dir);
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Hpgl h = parseHpgl(slurp(dir + "/s.hpgl"));
-  const std::vector<SvgLayer> layers = svgLayers(slurp(dir + "/s.svg"));
+  const SvgAndHpgl d = svgAndHpgl(test::dataPath("spot.obj") + " --paper a4,landscape" + std::string(kFast), dir);
+  const Hpgl& h = d.hpgl;
+  const std::vector<Polyline>& svgStrokes = d.svgStrokes;
   EXPECT_TRUE(h.initialised);
   std::vector<int> pens;
-  std::vector<Polyline> svgStrokes;
-  for (const SvgLayer& l : layers) {
-    pens.push_back(std::stoi(l.label));
-    svgStrokes.insert(svgStrokes.end(), l.strokes.begin(), l.strokes.end());
-  }
+  for (const SvgLayer& l : d.layers) pens.push_back(std::stoi(l.label));
   pens.push_back(0);  // SP0 at the end
   EXPECT_EQ(h.pens, pens);
   ASSERT_EQ(h.strokes.size(), svgStrokes.size());
@@ -214,6 +181,29 @@ TEST(CliPlotter, HpglReadsBackAsTheSvgDrawing) {
   EXPECT_NEAR(hpglInk, svgInk, 1e-3 * svgInk);
 }
 
+// A portrait page goes onto the HP 7475A's landscape axes turned a quarter turn:
+// X = 40 y, Y = 40 x (docs/plotting.md, HPGL), every point inside the sheet.
+TEST(CliPlotter, HpglTurnsAPortraitPageOntoTheLandscapeAxes) {
+  const std::string dir = test::tempDir("cli-plotter");
+  const SvgAndHpgl d = svgAndHpgl(test::dataPath("spot.obj") + " --size 150,200mm" + std::string(kFast), dir);
+  const Hpgl& h = d.hpgl;
+  const std::vector<Polyline>& svgStrokes = d.svgStrokes;
+  ASSERT_EQ(h.strokes.size(), svgStrokes.size());
+  ASSERT_GT(h.strokes.size(), 10u);
+  for (size_t i = 0; i < svgStrokes.size(); ++i) {
+    const Polyline& s = svgStrokes[i];
+    EXPECT_NEAR(h.strokes[i].points.front()[0], s.points.front()[1], 0.0126) << i;  // X along the page's height
+    EXPECT_NEAR(h.strokes[i].points.front()[1], s.points.front()[0], 0.0126) << i;  // Y along its width
+    EXPECT_NEAR(h.strokes[i].length(), s.length(), 0.036 * s.points.size() + 1e-9) << i;
+    for (const auto& q : h.strokes[i].points) {
+      EXPECT_GE(q[0], 0.0);
+      EXPECT_LE(q[0], 200.0);  // the long side along X
+      EXPECT_GE(q[1], 0.0);
+      EXPECT_LE(q[1], 150.0);
+    }
+  }
+}
+
 TEST(CliPlotter, SplitInkCutsEachLayerIntoOrderedParts) {
   const std::string dir = test::tempDir("cli-plotter");
   const std::string args = test::dataPath("spot.obj") + " --paper a4,landscape --layers hatch" + std::string(kFast);
@@ -228,7 +218,7 @@ TEST(CliPlotter, SplitInkCutsEachLayerIntoOrderedParts) {
   ASSERT_GE(static_cast<int>(parts.size()), n);
   std::vector<Polyline> joined;
   for (size_t i = 0; i < parts.size(); ++i) {
-    EXPECT_EQ(parts[i].label, "2 hatch (" + std::to_string(i + 1) + "/" + std::to_string(parts.size()) + ")");
+    EXPECT_EQ(parts[i].label, "2 hatch (" + partLetters(i) + " of " + partLetters(parts.size() - 1) + ")");
     EXPECT_LE(parts[i].ink(), 1000.0 + 0.01 * parts[i].strokes.size());  // 3-decimal SVG rounding
     joined.insert(joined.end(), parts[i].strokes.begin(), parts[i].strokes.end());
   }

@@ -32,6 +32,26 @@ TEST(Hpgl, UnitsOriginAndPens) {
             "PU;SP0;\n");
 }
 
+// A portrait page is turned onto the 7475A's landscape axes: X along the page's
+// height, Y along its width, the top-left corner on the origin, not mirrored.
+TEST(Hpgl, PortraitPagesAreTurnedOntoTheLandscapeAxes) {
+  Drawing d = pageMm(50, 100);
+  d.layers.push_back(makeLayer(LayerRole::Outline, 0.3));
+  d.layers[0].strokes.push_back({{{0, 0}, {50, 0}, {0, 100}}, {}});  // top edge, then to the bottom-left corner
+  EXPECT_EQ(hpglString(d),
+            "IN;\n"
+            "SP1;\n"
+            "PU0,0;PD0,2000,4000,0;\n"
+            "PU;SP0;\n");
+  // Not mirrored: the page's triangle turns clockwise as seen (y down: cross > 0) and so
+  // does the plotter's (y up: cross of (0,2000) and (4000,0) < 0)
+  // A square page keeps the landscape mapping (Y = H - y)
+  Drawing sq = pageMm(50, 50);
+  sq.layers.push_back(makeLayer(LayerRole::Outline, 0.3));
+  sq.layers[0].strokes.push_back({{{0, 0}, {10, 0}}, {}});
+  EXPECT_NE(hpglString(sq).find("PU0,2000;PD400,2000;"), std::string::npos);
+}
+
 TEST(Hpgl, InchesAndPixelsAreConverted) {
   Drawing d = pageMm(2, 1);
   d.unit = "in";

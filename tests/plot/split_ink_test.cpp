@@ -47,8 +47,12 @@ TEST(SplitInk, PartsAreConsecutiveNamedAndWithinBudget) {
   std::vector<Stroke> joined;
   for (size_t i = 1; i < d.layers.size(); ++i) {
     const Layer& part = d.layers[i];
-    EXPECT_EQ(layerLabel(part), "2 hatch (" + std::to_string(i) + "/" + std::to_string(parts) + ")");
+    EXPECT_EQ(layerLabel(part), "2 hatch (" + partLetters(i - 1) + " of " + partLetters(parts - 1) + ")");
     EXPECT_EQ(part.pen, 2);
+    // The label's only digits are the pen's (vpype reads every digit as the layer number)
+    std::string digits;
+    for (char c : layerLabel(part)) if (c >= '0' && c <= '9') digits += c;
+    EXPECT_EQ(digits, "2");
     EXPECT_LE(ink(part), budget + 1e-9);
     // Greedy: the next part's first stroke would not have fitted
     if (i + 1 < d.layers.size()) {
@@ -72,8 +76,16 @@ TEST(SplitInk, AStrokeLongerThanTheBudgetIsCutInside) {
   EXPECT_NEAR(ink(d.layers[2]), 30, 1e-9);
   EXPECT_EQ(d.layers[0].strokes[0].points.back(), d.layers[1].strokes[0].points.front());  // continuous
   EXPECT_NEAR(d.layers[0].strokes[0].widths.back(), 1.6, 1e-9);                            // interpolated
-  EXPECT_EQ(d.layers[2].name, "silhouette (3/3)");
+  EXPECT_EQ(d.layers[2].name, "silhouette (C of C)");
   EXPECT_THROW(splitInk(d, 0), Error);
+}
+
+TEST(SplitInk, PartLettersCountInBijectiveBase26) {
+  EXPECT_EQ(partLetters(0), "A");
+  EXPECT_EQ(partLetters(25), "Z");
+  EXPECT_EQ(partLetters(26), "AA");
+  EXPECT_EQ(partLetters(27), "AB");
+  EXPECT_EQ(partLetters(26 + 26 * 26), "AAA");
 }
 
 TEST(SplitInk, Lengths) {

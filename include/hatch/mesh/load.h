@@ -34,10 +34,22 @@ struct LoadReport {
   std::uint64_t contentHash = 0;  // fnv1a64 (core/hash.h) of the file's bytes, for provenance
 };
 
+// What makes a part of the model (--pens-by), each part in order of first appearance:
+//   Material: the OBJ `usemtl` in force, with its `Kd` colour when a `mtllib` file
+//             beside the model defines it (a missing .mtl file is not an error);
+//   Group:    the OBJ group (`g`; `o` in a file without groups);
+//   Color:    the PLY face colour (red, green, blue face properties), or the OBJ
+//             material's Kd (materials of one colour are one part), named "#rrggbb".
+// Faces before the first name, materials without Kd (Color) and every face of a file
+// without that information (STL, OFF, a PLY without face colours) are the part "default".
+enum class PartsBy { None, Material, Group, Color };
+
 struct LoadParams {
   // Drop faces on the same three vertices as an earlier face (any order or winding).
   // false keeps them, e.g. to study a model's back-to-back twin faces as they are.
   bool dropDuplicates = true;
+  // Not None: fill TriangleSoup::triangleParts and parts (at least one part).
+  PartsBy partsBy = PartsBy::None;
 };
 
 // Throws Error(Input) naming the file and the cause: missing, unreadable, unknown
