@@ -139,7 +139,9 @@ TEST(PlotTime, DrawingUnitsAreConvertedAndSubResolutionMotionIsSkipped) {
 // unordered 2972 s (+33%). The guide's extra 242 m of travel took 1091 s, 222 mm/s on
 // average, above this profile's 150.6 mm/s pen-up top speed: the guide's plot ran
 // faster pen-up moves than today's default (docs/plotting.md). Checked: the ordered
-// time within 20%, the unordered within 35%, the ratio about two.
+// time within 20%, the unordered within 35%, the ratio about two; and the difference,
+// which is pen-up travel only, within 10% of the guide's at the driver's low-resolution
+// pen-up speed (75% of speed_lim_xy_lr 15 in/s over 110 = 259.7 mm/s): 1153 s.
 TEST(PlotTime, AxiDrawGuideStippleExample) {
   PlotterProfile m = machine();
   m.drawSpeed = 50.22, m.travelSpeed = 150.6, m.drawAcceleration = 762, m.travelAcceleration = 1143;
@@ -164,6 +166,9 @@ TEST(PlotTime, AxiDrawGuideStippleExample) {
   EXPECT_NEAR(unordered.seconds / ordered.seconds, (37 * 60 + 14) / (19.0 * 60 + 3), 0.6);
   std::printf("guide example: ordered %.0f s (guide 1143 s), unordered %.0f s (guide 2234 s)\n", ordered.seconds,
               unordered.seconds);
+  m.travelSpeed = 259.7;
+  const double travelOnly = plot(253350.0 / n).seconds - plot(10960.0 / n).seconds;
+  EXPECT_NEAR(travelOnly, (37 * 60 + 14) - (19 * 60 + 3), 0.1 * ((37 * 60 + 14) - (19 * 60 + 3)));
 }
 
 }  // namespace
