@@ -134,7 +134,9 @@ std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, L
   std::vector<Tri> out, tris, sortedKept;
   out.reserve(scan.faces);
   if (dropDuplicates) sortedKept.reserve(scan.faces);
-  TriangleSet seen(dropDuplicates ? scan.faces : 0);
+  // A polygon gives more than one triangle: sized for the corners (an upper bound), the
+  // open-addressing table never fills (a full one loops forever).
+  TriangleSet seen(dropDuplicates ? scan.corners.size() : 0);
   for (size_t f = 0; f < scan.faces; ++f) {
     const std::span<const int> face = scan.face(f);
     tris.clear();
