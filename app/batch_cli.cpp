@@ -38,6 +38,7 @@ std::vector<hatch::ModelJob> planJobs(const CliOptions& opt, const hatch::Render
   auto views = viewList(opt.batch, {params.camera.azimuthDeg, params.camera.elevationDeg}, &several);
   if (several && params.camera.eye) hatch::usageError("--views and --turntable need --view, not --eye");
   if (!opt.cameraOut.empty()) hatch::usageError("--camera-out needs one model, one view and -o naming a file");
+  if (!opt.toneOut.empty()) hatch::usageError("--tone-out needs one model, one view and -o naming a file");
   auto inputs = inputsOf(opt, folder);
   if (!opt.batch.shard.empty()) {
     auto [begin, end] = hatch::shardRange(inputs.size(), hatch::parseShard(opt.batch.shard));

@@ -43,6 +43,7 @@ int runSingle(const CliOptions& opt, const std::string& model, const hatch::Rend
   if (!opt.batch.formats.empty()) view.outputs = outputPaths(outputStem(opt.output), "", opt.batch.formats, "");
   for (const std::string& path : view.outputs) {
     if (opt.cameraOut == path) throw hatch::Error(hatch::Error::Kind::Usage, "", "--camera-out must differ from -o");
+    if (opt.toneOut == path) throw hatch::Error(hatch::Error::Kind::Usage, "", "--tone-out must differ from -o");
     hatch::outputFormatFor(path);  // an unknown extension fails before any work
   }
   hatch::ViewResult result = hatch::runModelJob({model, {view}, ""}, params, out, false, &log).front();
@@ -51,6 +52,10 @@ int runSingle(const CliOptions& opt, const std::string& model, const hatch::Rend
     return result.errorKind == hatch::Error::Kind::Usage ? kExitUsage : kExitRuntime;
   }
   if (!opt.cameraOut.empty()) hatch::writeFileAtomic(opt.cameraOut, hatch::cameraJson(result.camera) + "\n");
+  if (!opt.toneOut.empty()) {
+    const hatch::TargetTone& t = result.targetTone;
+    hatch::writeFileAtomic(opt.toneOut, hatch::greyPngBytes(t.cols, t.rows, t.tone));
+  }
   if (opt.stats) std::cout << result.stats.dump() << "\n";
   return kExitOk;
 }

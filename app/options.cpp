@@ -164,11 +164,11 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--segment-length", i.segmentLength, "Segment length, mm (paper style)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--tone", o.tone,
-                 "Spacing of the lines style: continuous (follows the tone) or levels (the paper's steps: "
-                 "spacing, spacing / 2 in shadows)")
-      ->check(CLI::IsMember({"continuous", "levels"}))
-      ->capture_default_str();
+  app.add_option("--tone-map", o.toneMap,
+                 "Tonal value map: paper (the paper's steps), smooth, triple, or a TOML file "
+                 "(default: smooth)");
+  app.add_option("--tone-out", o.toneOut,
+                 "Write the target tone (black = full ink) as a grey PNG with the drawing's camera, --dpi");
   app.add_option("--min-line", i.minLength, "Shortest hatching line, mm (lines style)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -249,6 +249,10 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   if (p.camera.target && !p.camera.eye) hatch::usageError("--target needs --eye");
   p.plotter = plotterFor(o);
   p.page = pageFor(o, p.plotter);
+  if (!o.toneOut.empty()) {  // the target tone at the PNG's resolution (--dpi)
+    const double px = p.page.unit == "px" ? 1.0 : p.page.unit == "mm" ? o.dpi / 25.4 : o.dpi;
+    p.illustration.targetToneCols = std::clamp(static_cast<int>(std::lround(p.page.width * px)), 1, 8192);
+  }
   if (!o.splitInk.empty()) p.splitInkMm = hatch::parseInkLength(o.splitInk);
   p.partsBy = o.pensBy == "material" ? hatch::PartsBy::Material
               : o.pensBy == "group"  ? hatch::PartsBy::Group
@@ -262,7 +266,10 @@ hatch::RenderParams toRenderParams(const CliOptions& o) {
   p.field = o.field == "projected" ? hatch::FieldSource::Projected
             : o.field == "curvature" ? hatch::FieldSource::Curvature : hatch::FieldSource::Sph;
   p.illustration.style = o.style == "paper" ? hatch::StrokeStyle::Paper : hatch::StrokeStyle::Lines;
-  p.illustration.continuousTone = o.tone == "continuous";
+  if (!o.toneMap.empty()) {
+    const auto& i = p.illustration;
+    p.illustration.toneMap = hatch::loadToneMap(o.toneMap, i.theta1, i.theta2, i.penWidth, i.spacing, i.crossSpacing);
+  }
   p.illustration.normals = o.normals == "sph" ? hatch::NormalSource::Sph : hatch::NormalSource::Triangle;
   p.layers = parseLayers(o.layers);
   return p;

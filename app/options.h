@@ -21,7 +21,7 @@ struct CliOptions {
   double dpi = 96;
   std::string view = "30,20", up = "y", eye, target, size = "800,800px", light;
   std::string seeding = "uniform", kernel = "m5", field = "sph", style = "lines", normals = "triangle";
-  std::string tone = "continuous";
+  std::string toneMap, toneOut;  // empty: the style's default map / no target image
   std::string layers = "outline,hatch,cross,silhouette";
   BatchCli batch;
   std::string plotter, paper, splitInk, pensBy;  // empty: not given

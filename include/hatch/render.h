@@ -54,6 +54,7 @@ struct RenderResult {
   Drawing drawing;
   Camera camera;
   Json stats = Json::object();       // the --stats object
+  TargetTone targetTone;              // with illustration.targetToneCols > 0: the target tone
 };
 
 // Throws Error(Usage) naming the option when `params` cannot be rendered (checked

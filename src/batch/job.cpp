@@ -92,6 +92,7 @@ ViewResult runView(const PreparedModel& model, const ModelJob& job, const ViewJo
   ViewResult r;
   r.status = JobStatus::Ok;
   r.camera = rendered.camera;
+  r.targetTone = std::move(rendered.targetTone);
   r.stats = std::move(rendered.stats);
   return r;
 }

@@ -22,6 +22,20 @@ constexpr double kTestRatio = 0.5;
 // Lines stop where the interpolated field is less coherent than this (the field's
 // singularities, where neighbouring directions cancel).
 constexpr double kMinCoherence = 0.2;
+// A family is drawn where the tone map asks at least this coverage of it: lighter, its
+// lines would be too far apart to read as tone (d_sep = 0.35 / 0.06 = 5.8 mm at the
+// default pen), and it fades in from here.
+constexpr double kMinCoverage = 0.06;
+// d_sep = kSpacingGain x pen / coverage. Evenly spaced lines stop when they come
+// within d_test = kTestRatio x d_sep of a neighbour, so they lie closer than d_sep on
+// average; the gain brings the ink coverage seen from afar back to the map's tone
+// (calibrated on the sphere and torus of tests/illustrate, ToneMatchesTheTarget).
+constexpr double kSpacingGain = 1.1;
+// Each line moves its level borders toward the dark by up to this much tone cosine (a fixed
+// pseudo-random amount per line), so line ends are staggered across a border and the
+// tone changes gradually there, as an illustrator's does, instead of in a hard band;
+// never lighter, so a highlight keeps its full size.
+constexpr double kStagger = 0.05;
 
 using detail::DrawingGrid;
 
@@ -31,19 +45,19 @@ struct LineSample {
   Vec3 dir = Vec3::Zero();  // unit tangent of the pass's field, oriented along the travel
   Vec2 xy = Vec2::Zero();   // drawing coordinates
   Tone tone;
+  double dsep = 0.0;        // the pass's d_sep here, drawing units; 0: the pass does not draw here
   double coherence = 0.0;
 };
 
-enum class Follow { Direction, Cross, Contour };
+enum class Follow { Direction, Cross, Diagonal, Contour };
 
 struct Pass {
   const char* name;
-  Follow follow;        // the direction field, the cross field or the contour tangent n x v
-  double dsep;          // drawing units: d_sep at tone theta2 and darker
-  double dsepLight;     // drawing units: d_sep at tone theta1 (continuous tone; = dsep otherwise)
-  double dsepDark;      // drawing units: d_sep at tone 0 (continuous tone; = dsep otherwise)
-  ToneLevel minLevel;   // the pass draws where tone.level >= minLevel
-  int grid;             // 0: direction-field lines, 1: cross-field lines, 2: contour lines
+  Follow follow;        // the direction or cross field, their diagonal, or the contour tangent n x v
+  int family;           // the tone map's family (1, 2, 3) it draws; 0: the contour (silhouette band)
+  double dsepMin;       // drawing units: the smallest d_sep the pass uses (its densest tone)
+  double dsepMax;       // drawing units: the largest (its lightest tone)
+  int grid;             // one per pass: lines keep their spacing within their own family
   Layer* layer;
   bool thick;           // thick strokes (emitStroke), else tapered pen strokes
 };
@@ -55,16 +69,13 @@ struct PassCounts {
 enum Stop { kOccluded, kTone, kNear, kSingular, kBoundary, kLength, kStops };
 const char* const kStopNames[kStops] = {"occluded", "tone", "spacing", "singular", "boundary", "length"};
 
-// d_sep where the tone is `tone`: 1 / d_sep linear in the tone cosine between
-// dsepLight at theta1 and dsep at theta2, and between dsep at theta2 and dsepDark at 0
-// (Jobard & Lefer's variable density).
-double dsepAt(const Pass& pass, const Tone& tone, const IllustrationParams& p) {
-  if (tone.light <= p.theta2) {
-    const double f = std::clamp(tone.light / p.theta2, 0.0, 1.0);
-    return 1.0 / (f / pass.dsep + (1.0 - f) / pass.dsepDark);
-  }
-  const double f = std::min(1.0, (tone.light - p.theta2) / (p.theta1 - p.theta2));
-  return 1.0 / ((1.0 - f) / pass.dsep + f / pass.dsepLight);
+// Fixed pseudo-random number in [0, 1) for line `id` (splitmix64).
+double staggerOf(int id) {
+  std::uint64_t z = static_cast<std::uint64_t>(id) + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
 }
 
 class LineHatcher {
@@ -74,8 +85,8 @@ class LineHatcher {
 
  private:
   LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
-  bool allowed(const LineSample& s, const Pass& pass) const;
-  double dsepAt(const Pass& pass, const Tone& tone) const { return detail::dsepAt(pass, tone, ctx_.params); }
+  bool allowed(const LineSample& s) const;
+  double dsepAt(const Pass& pass, const Tone& tone) const;
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
   bool trySeed(const Vec2& xy, const Pass& pass);
@@ -91,6 +102,7 @@ class LineHatcher {
   double maxArc_ = 1.0;
   double minGap_ = 0.0;    // d_test never below 1.5 pen widths: converging lines stop before they merge
   int nextLine_ = 0;
+  double stagger_ = 0.0;   // the current line's shift of the level borders (kStagger)
   long stops_[kStops] = {0, 0, 0, 0, 0, 0};
   std::deque<std::vector<LineSample>> queue_;  // accepted lines whose neighbours are still to seed
   PassCounts counts_;
@@ -99,13 +111,21 @@ class LineHatcher {
 LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ctx_(ctx), out_(out) {
   const IllustrationParams& p = ctx.params;
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
-  for (int g = 0; g < 3; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
+  for (int g = 0; g < 4; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
   step_ = std::max(1e-6, std::min(ctx.mm(kLineStepMm), 0.5 * finest));
   const double diagonal = referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
   const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * diagonal;
   maxModelStep_ = 0.5 * spacing;
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
   minGap_ = 1.5 * ctx.mm(p.penWidth);
+}
+
+// d_sep of the pass at `tone`: the map's coverage of the pass's family there, at the
+// line's staggered cosine, as evenly spaced lines of the pen; 0 where it does not draw.
+double LineHatcher::dsepAt(const Pass& pass, const Tone& tone) const {
+  if (pass.family == 0) return tone.level == ToneLevel::Silhouette ? pass.dsepMin : 0.0;
+  const double c = familyCoverage(ctx_.toneMap, tone.light + kStagger * stagger_, pass.family);
+  return c >= kMinCoverage ? kSpacingGain * ctx_.mm(ctx_.params.penWidth) / c : 0.0;
 }
 
 // Normal and tone first (cheap); the field only where the pass could draw.
@@ -116,7 +136,8 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   s.xy = ctx_.camera.toDrawing(sp.position).head<2>();
   const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle);
   s.tone = toneAt(sp.position, n, ctx_.camera, ctx_.params);
-  if (s.tone.level < pass.minLevel) return s;
+  s.dsep = dsepAt(pass, s.tone);
+  if (s.dsep <= 0.0) return s;
   if (pass.follow == Follow::Contour) {
     // The contour tangent: perpendicular to the normal and to the view, so it projects
     // along the silhouette and the view cosine d is stationary along it on a sphere.
@@ -128,12 +149,14 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   }
   const FieldFrame f = ctx_.field.fieldAt(sp.position, n);
   s.coherence = f.coherence;
-  s.dir = pass.follow == Follow::Cross ? f.cross : f.direction;
+  s.dir = pass.follow == Follow::Cross      ? f.cross
+          : pass.follow == Follow::Diagonal ? Vec3((f.direction + f.cross).normalized())
+                                            : f.direction;
   return s;
 }
 
-bool LineHatcher::allowed(const LineSample& s, const Pass& pass) const {
-  return s.tone.level >= pass.minLevel && s.coherence >= kMinCoherence &&
+bool LineHatcher::allowed(const LineSample& s) const {
+  return s.dsep > 0.0 && s.coherence >= kMinCoherence &&
          ctx_.visibility.visible(s.position, s.tone.view);
 }
 
@@ -151,12 +174,12 @@ Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& n
   SurfacePoint mid, end;
   if (!snapped(cur.position + 0.5 * h * cur.dir, mid)) return kBoundary;
   LineSample m = evaluate(mid, pass);
-  if (m.coherence < kMinCoherence) return m.tone.level < pass.minLevel ? kTone : kSingular;
+  if (m.coherence < kMinCoherence) return m.dsep <= 0.0 ? kTone : kSingular;
   if (m.dir.dot(cur.dir) < 0.0) m.dir = -m.dir;
   if (!snapped(cur.position + h * m.dir, end)) return kBoundary;
   next = evaluate(end, pass);
   if (next.dir.dot(m.dir) < 0.0) next.dir = -next.dir;
-  if (next.tone.level < pass.minLevel) return kTone;
+  if (next.dsep <= 0.0) return kTone;
   if (next.coherence < kMinCoherence) return kSingular;
   if (!ctx_.visibility.visible(next.position, next.tone.view)) return kOccluded;
   return kStops;  // no stop
@@ -165,7 +188,7 @@ Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& n
 std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double sign, const Pass& pass, int line) {
   std::vector<LineSample> half;
   DrawingGrid& grid = grids_[pass.grid];
-  const double gap = 2.5 * pass.dsepLight;
+  const double gap = 2.5 * pass.dsepMax;
   LineSample cur = seed;
   cur.dir = sign * seed.dir;
   double arc = 0.0;
@@ -175,7 +198,7 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
     Stop stop = advance(cur, pass, next);
     const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
     if (stop == kStops &&
-        grid.near(next.xy, std::max(kTestRatio * dsepAt(pass, next.tone), minGap_), line,
+        grid.near(next.xy, std::max(kTestRatio * next.dsep, minGap_), line,
                   sign * (arc + moved), gap))
       stop = kNear;
     if (stop == kStops) {
@@ -196,7 +219,7 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
 void LineHatcher::runPass(const Pass& pass) {
   counts_ = PassCounts{};
   // Scanline seeds at d_sep / 2; the JL neighbours of each accepted line come first.
-  const double d = 0.5 * pass.dsep;
+  const double d = 0.5 * pass.dsepMin;
   for (double y = 0.5 * d; y < ctx_.camera.height; y += d)
     for (double x = 0.5 * d; x < ctx_.camera.width; x += d) {
       if (!trySeed(Vec2(x, y), pass)) continue;
@@ -216,11 +239,12 @@ void LineHatcher::runPass(const Pass& pass) {
 bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
   if (!(xy.x() >= 0.0 && xy.y() >= 0.0 && xy.x() <= ctx_.camera.width && xy.y() <= ctx_.camera.height)) return false;
   DrawingGrid& grid = grids_[pass.grid];
-  if (grid.near(xy, 0.95 * pass.dsep, -1, 0.0, 0.0)) return false;
+  if (grid.near(xy, 0.95 * pass.dsepMin, -1, 0.0, 0.0)) return false;
+  stagger_ = staggerOf(nextLine_);
   const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
   if (sp.triangle < 0) return false;
   LineSample seed = evaluate(sp, pass);
-  if (!allowed(seed, pass) || grid.near(seed.xy, 0.95 * dsepAt(pass, seed.tone), -1, 0.0, 0.0)) return false;
+  if (!allowed(seed) || grid.near(seed.xy, 0.95 * seed.dsep, -1, 0.0, 0.0)) return false;
   // Trace both ways from the seed.
   const int id = nextLine_++;
   ++counts_.traced;
@@ -245,10 +269,10 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
 
 // Jobard & Lefer's candidates: d_sep to either side of the line, every d_sep along it.
 void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pass) {
-  double since = pass.dsepLight;
+  double since = pass.dsepMax;
   for (size_t i = 0; i < line.size(); ++i) {
     if (i > 0) since += (line[i].xy - line[i - 1].xy).norm();
-    const double dsep = dsepAt(pass, line[i].tone);
+    const double dsep = line[i].dsep;
     if (since < dsep) continue;
     const Vec2 t = line[std::min(i + 1, line.size() - 1)].xy - line[i > 0 ? i - 1 : 0].xy;
     if (t.norm() <= 0.0) continue;
@@ -268,24 +292,29 @@ void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
 }
 
 void LineHatcher::run() {
-  const IllustrationParams& p = ctx_.params;
-  const double s = ctx_.mm(p.spacing), c = ctx_.mm(p.crossSpacing);
+  // One pass per family the tone map draws, lightest family first, each at the d_sep
+  // of its coverage (dsepAt); the third family goes to the cross pen.
+  const Pass kFamilies[3] = {{"hatch", Follow::Direction, 1, 0, 0, 0, &out_.hatch, false},
+                             {"cross", Follow::Cross, 2, 0, 0, 1, &out_.cross, false},
+                             {"diagonal", Follow::Diagonal, 3, 0, 0, 3, &out_.cross, false}};
   std::vector<Pass> passes;
-  if (p.continuousTone) {
-    // The shadows darken by both families together rather than by crowding the
-    // direction lines: at 0.5 x spacing at theta2 the lines merge and end often, which
-    // costs coherence without gaining tone (tests/illustrate, ContinuousToneVersusLevels).
-    passes = {{"hatch", Follow::Direction, 0.55 * s, 1.5 * s, 0.45 * s, ToneLevel::Midtone, 0, &out_.hatch, false},
-              {"cross", Follow::Cross, c, c, 0.6 * c, ToneLevel::Shadow, 1, &out_.cross, false}};
-  } else {
-    passes = {{"hatch", Follow::Direction, s, s, s, ToneLevel::Midtone, 0, &out_.hatch, false},
-              {"hatch_shadow", Follow::Direction, 0.5 * s, 0.5 * s, 0.5 * s, ToneLevel::Shadow, 0, &out_.hatch, false},
-              {"cross", Follow::Cross, c, c, c, ToneLevel::Shadow, 1, &out_.cross, false}};
+  const double pen = kSpacingGain * ctx_.mm(ctx_.params.penWidth);
+  for (const Pass& family : kFamilies) {
+    const double start = familyStart(ctx_.toneMap, family.family);
+    if (!(start > 0.0)) break;
+    // Coverage never falls with darkness (tone_map.h): densest at d = 0, lightest
+    // where the family fades in.
+    const double densest = familyCoverage(ctx_.toneMap, 0.0, family.family);
+    if (densest < kMinCoverage) continue;
+    Pass pass = family;
+    pass.dsepMin = pen / densest;
+    pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, familyCoverage(ctx_.toneMap, start, family.family)));
+    passes.push_back(pass);
   }
   // The rim: thick lines along the contour inside the silhouette band, a thick stroke's
   // width of paper between them where the band is wide (grazing faces).
-  const double rim = 2.0 * ctx_.mm(p.silhouetteWidth);
-  passes.push_back({"contour", Follow::Contour, rim, rim, rim, ToneLevel::Silhouette, 2, &out_.silhouette, true});
+  const double rim = 2.0 * ctx_.mm(ctx_.params.silhouetteWidth);
+  passes.push_back({"contour", Follow::Contour, 0, rim, rim, 2, &out_.silhouette, true});
   out_.stats["lines"] = Json::object();
   for (const Pass& pass : passes) runPass(pass);
   Json stops = Json::object();

@@ -10,17 +10,14 @@
 //   Spacing (drawing units): a line starts only where no line of its family is
 //   closer than d_sep and stops where one is closer than d_test = max(kTestRatio x d_sep,
 //   1.5 x penWidth: converging lines stop before their ink merges into a blot)
-//   (a uniform drawing grid answers the queries). Passes, in order:
-//   continuousTone (default; Jobard & Lefer's variable density):
-//     1. direction field, d_sep from 1.5 x spacing at theta1 to 0.55 x spacing at theta2
-//        and 0.45 x spacing at tone 0 (1 / d_sep linear in the tone cosine)
-//     2. cross field,     d_sep from crossSpacing at theta2 to 0.6 x crossSpacing at
-//        tone 0, in shadows (its own grid)
-//   the paper's steps (continuousTone = false):
-//     1. direction field, d_sep = spacing,       where the tone is midtone or darker
-//     2. direction field, d_sep = spacing / 2,   in shadows (between the lines of 1)
-//     3. cross field,     d_sep = crossSpacing,  in shadows (its own grid)
-//   Lines stop where the tone leaves their pass's levels, at occlusions and off the
+//   (a uniform drawing grid per family answers the queries). d_sep follows the tonal
+//   value map (tone_map.h; Jobard & Lefer's variable density): one pass per family the
+//   map draws, lightest first,
+//     1. direction field, 2. cross field, 3. their diagonal (cross pen),
+//   each with d_sep = kSpacingGain x penWidth / c, c the coverage the map asks of the
+//   family at the tone, drawn where c >= kMinCoverage. Each line shifts the level
+//   borders by its own fixed amount (kStagger), so line ends stagger across a border.
+//   Lines stop where the map stops drawing their family, at occlusions and off the
 //   surface (StrokeVisibility), at boundaries (snapping jumps), at field
 //   singularities (coherence < kMinCoherence) and when they close on themselves.
 //   Every pass also adds (its own grid, last):

@@ -30,6 +30,13 @@ void validateIllustrationParams(const IllustrationParams& p) {
   positive(p.crossSpacing, "the cross-line spacing");
   if (!(p.minLength >= 0.0)) usageError("the minimum line length must be >= 0");
   if (p.silhouettePasses < 1) usageError("silhouette passes must be >= 1");
+  if (p.toneMap) validateToneMap(*p.toneMap);
+  if (p.targetToneCols < 0) usageError("the target tone image width must be >= 0");
+}
+
+ToneMap toneMapFor(const IllustrationParams& p) {
+  if (p.toneMap) return *p.toneMap;
+  return builtinToneMap("smooth", p.theta1, p.theta2, p.penWidth, p.spacing, p.crossSpacing);
 }
 
 namespace {
@@ -56,6 +63,25 @@ Json particleLevels(const detail::IllustrationContext& ctx) {
   return j;
 }
 
+// The target tone at the centre of every pixel of a cols-wide raster of the drawing:
+// the map's tone at the visible surface's tone cosine (the normal the strokes use).
+TargetTone targetToneImage(const detail::IllustrationContext& ctx, int cols) {
+  TargetTone img;
+  img.cols = cols;
+  const double perPixel = ctx.camera.width / cols;
+  img.rows = std::max(1, static_cast<int>(std::lround(ctx.camera.height / perPixel)));
+  img.tone.assign(static_cast<size_t>(img.cols) * img.rows, 0.0f);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const SurfacePoint sp = ctx.visibility.surfaceAt((x + 0.5) * perPixel, (y + 0.5) * perPixel);
+      if (sp.triangle < 0) continue;
+      const Tone t = toneAt(sp.position, ctx.field.normalAt(sp.position, sp.triangle), ctx.camera, ctx.params);
+      img.tone[static_cast<size_t>(y) * img.cols + x] = static_cast<float>(targetTone(ctx.toneMap, t.light));
+    }
+  return img;
+}
+
 }  // namespace
 
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
@@ -76,7 +102,8 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   const bool smooth = params.style == StrokeStyle::Lines;
   const CrossField field(particles, surface, params.normals, kFieldNeighbours, smooth);
   const StrokeVisibility visibility(soup, camera, depth);
-  const detail::IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility};
+  const ToneMap toneMap = toneMapFor(params);
+  const detail::IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility, toneMap};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
   out.stats["depth_tolerance"] = visibility.baseTolerance();
 
@@ -87,6 +114,8 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
     out.stats["particles"] = particleLevels(ctx);
     detail::traceHatchLines(ctx, out);
   }
+  if (params.targetToneCols > 0) out.target = targetToneImage(ctx, params.targetToneCols);
+  out.stats["tone_map"] = toneMap.name;
   Json strokes = Json::object();
   for (const Layer* l : {&out.hatch, &out.cross, &out.silhouette}) strokes[l->name] = l->strokes.size();
   out.stats["strokes"] = strokes;

@@ -12,6 +12,41 @@
 namespace hatch::detail {
 namespace {
 
+// Fixed pseudo-random number in [0, 1) for particle i and family j (splitmix64):
+// the same particles draw whatever the thread count.
+double uniformOf(size_t i, int j) {
+  std::uint64_t z = static_cast<std::uint64_t>(i) * 4 + static_cast<std::uint64_t>(j) + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// Drawing area per particle at p: the particle's share of the surface (spacing^2)
+// seen through the camera, foreshortening and perspective included.
+double drawingAreaPerParticle(const IllustrationContext& ctx, const Vec3& p, const Vec3& normal) {
+  const Vec3 u = normal.unitOrthogonal(), v = normal.cross(u).normalized();
+  const double eps = 1e-3 * std::max(ctx.particles.spacing, 1e-12);
+  const Vec2 c = ctx.camera.toDrawing(p).head<2>();
+  const Vec2 du = (ctx.camera.toDrawing(p + eps * u).head<2>() - c) / eps;
+  const Vec2 dv = (ctx.camera.toDrawing(p + eps * v).head<2>() - c) / eps;
+  return std::abs(du.x() * dv.y() - du.y() * dv.x()) * ctx.particles.spacing * ctx.particles.spacing;
+}
+
+// Whether particle i draws its segment of family j, and at what length: a segment
+// inks L w + pi w^2 / 4 (round caps), and segments of one family at evenly spread
+// particles along a smooth field hardly overlap, so each particle draws with
+// probability c A / ink to give the tone map's coverage c; where that exceeds 1 the
+// segment grows instead (up to kMaxGrowth x).
+constexpr double kMaxGrowth = 3.0;
+double segmentScale(const IllustrationContext& ctx, size_t i, int family, double coverage, double area) {
+  const double w = ctx.mm(ctx.params.penWidth);
+  const double ink = ctx.mm(ctx.params.segmentLength) * w + 0.25 * M_PI * w * w;
+  const double want = coverage * area / ink;
+  if (want >= 1.0) return std::min(want, kMaxGrowth);
+  return uniformOf(i, family) < want ? 1.0 : 0.0;
+}
+
 struct Segment {
   std::vector<Vec2> points;
   int layer = 0;  // 0 hatch, 1 cross, 2 silhouette
@@ -27,12 +62,12 @@ struct ParticleStrokes {
 // The drawn pieces of the segment through particle position p along the unit vector t
 // (tangent, or b with eq. 7 normals); n: the surface normal n_T.
 void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t, const Vec3& normal, double viewCos,
-                   int layer, ParticleStrokes& out) {
+                   int layer, double scale, ParticleStrokes& out) {
   const Vec3 c = ctx.camera.toDrawing(p);
   const double eps = 1e-4 * std::max(ctx.particles.spacing, ctx.visibility.baseTolerance());
   const double j = (ctx.camera.toDrawing(p + eps * t) - c).head<2>().norm() / eps;  // drawing per model unit
   if (!(j > 0.0)) return;
-  const double half = 0.5 * ctx.mm(ctx.params.segmentLength);
+  const double half = 0.5 * scale * ctx.mm(ctx.params.segmentLength);
   const int n = std::max(2, static_cast<int>(std::ceil(2.0 * half / std::min(ctx.mm(kLineStepMm),
                                                                             half / 4.0))) + 1);
   std::vector<Vec2> pts(n);
@@ -59,14 +94,23 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
   const Tone tone = toneAt(p, f.normal, ctx.camera, ctx.params);
   if (!ctx.visibility.visible(p, tone.view)) return r;
   r.level = static_cast<int>(tone.level);
-  if (tone.level == ToneLevel::Highlight) return r;
   if (f.coherence <= 0.0) {
     r.undefined = true;
     return r;
   }
-  const bool thick = tone.level == ToneLevel::Silhouette;
-  segmentPieces(ctx, p, f.direction, f.normal, tone.view, thick ? 2 : 0, r);
-  if (tone.level >= ToneLevel::Shadow) segmentPieces(ctx, p, f.crossRaw, f.normal, tone.view, thick ? 2 : 1, r);
+  if (tone.level == ToneLevel::Silhouette) {  // thick strokes of both fields, always (the paper's rule)
+    segmentPieces(ctx, p, f.direction, f.normal, tone.view, 2, 1.0, r);
+    segmentPieces(ctx, p, f.crossRaw, f.normal, tone.view, 2, 1.0, r);
+    return r;
+  }
+  // The tone map's families: direction, cross, their diagonal, each thinned to its coverage.
+  const double area = drawingAreaPerParticle(ctx, p, f.normal);
+  const Vec3 diagonal = (f.direction + f.crossRaw).normalized();
+  const Vec3* dirs[3] = {&f.direction, &f.crossRaw, &diagonal};
+  for (int j = 1; j <= familiesAt(ctx.toneMap, tone.light); ++j) {
+    const double scale = segmentScale(ctx, i, j, familyCoverage(ctx.toneMap, tone.light, j), area);
+    if (scale > 0.0) segmentPieces(ctx, p, *dirs[j - 1], f.normal, tone.view, j == 1 ? 0 : 1, scale, r);
+  }
   return r;
 }
 

@@ -22,6 +22,7 @@ struct IllustrationContext {
   const IllustrationParams& params;
   const CrossField& field;
   const StrokeVisibility& visibility;
+  const ToneMap& toneMap;             // what each tone level draws (tone_map.h)
   double mm(double lengthMm) const { return lengthMm * params.unitsPerMm; }  // paper mm -> drawing units
 };
 

@@ -202,6 +202,28 @@ std::string pngBytes(const Drawing& drawing, const OutputParams& options) {
   return bytes;
 }
 
+std::string greyPngBytes(int cols, int rows, const std::vector<float>& ink) {
+  if (cols < 1 || rows < 1 || ink.size() != static_cast<size_t>(cols) * rows)
+    throw Error(Error::Kind::Usage, "", "a grey image needs cols x rows values");
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, cols, rows), cairo_surface_destroy);
+  checkCairo(cairo_surface_status(surface.get()), "cannot create the PNG image");
+  cairo_surface_flush(surface.get());
+  unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  for (int y = 0; y < rows; ++y) {
+    auto* row = reinterpret_cast<std::uint32_t*>(data + static_cast<size_t>(y) * stride);
+    for (int x = 0; x < cols; ++x) {
+      const double v = std::clamp(1.0 - static_cast<double>(ink[static_cast<size_t>(y) * cols + x]), 0.0, 1.0);
+      const auto g = static_cast<std::uint32_t>(std::lround(255.0 * v));
+      row[x] = g << 16 | g << 8 | g;
+    }
+  }
+  cairo_surface_mark_dirty(surface.get());
+  std::string bytes;
+  checkCairo(cairo_surface_write_to_png_stream(surface.get(), appendToString, &bytes), "cannot encode the PNG");
+  return bytes;
+}
+
 GrayImage rasterize(const Drawing& drawing, double pixelsPerUnit) {
   detail::checkPage(drawing);
   if (!(std::isfinite(pixelsPerUnit) && pixelsPerUnit > 0))

@@ -99,7 +99,7 @@ void addIllustration(Tokens& t, const IllustrationParams& i) {
   t.add("silhouettePasses", i.silhouettePasses);
   t.add("segmentLength", i.segmentLength);
   t.add("spacing", i.spacing);
-  t.add("continuousTone", i.continuousTone);
+  t.add("toneMap", describeToneMap(toneMapFor(i)));
   t.add("minLength", i.minLength);
   t.add("crossSpacing", i.crossSpacing);
 }

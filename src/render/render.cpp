@@ -303,6 +303,7 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   timer.lap("illustrate");
 
   // Order paths, assemble the drawing
+  result.targetTone = std::move(ill.target);
   result.drawing = assemble(params, scene, std::move(ill), &stats);
   planPlot(params, result.drawing, stats);
   result.camera = camera;

@@ -34,7 +34,7 @@ TEST(Cli, HelpDocumentsOptionsWithDefaults) {
   EXPECT_EQ(r.code, 0);
   for (const char* opt : {"--view", "--up", "--eye", "--fov", "--ortho", "--size", "--dpi", "--threads", "--stats",
                           "--camera-out", "--particles", "--steps", "--dt", "--kernel", "--field", "--theta1",
-                          "--style", "--tone", "--layers", "--min-stroke", "--frames", "--light"})
+                          "--style", "--tone-map", "--tone-out", "--layers", "--min-stroke", "--frames", "--light"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
   EXPECT_NE(r.out.find("30,20"), std::string::npos);
   EXPECT_EQ(hatch("--version", dir).code, 0);
@@ -149,19 +149,37 @@ TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
     EXPECT_NE(one.out.find(key), std::string::npos) << key;
 }
 
-// --tone levels draws the paper's steps: a second direction pass at half the spacing
-// in shadows (hatch_shadow), which the continuous default does not have.
-TEST(Cli, ToneLevelsAddsTheShadowPassAndIsRecorded) {
+// --tone-map chooses the tonal value map (recorded in the provenance), --tone-out
+// writes the target tone as a PNG of the page's pixel size; bad maps are refused.
+TEST(Cli, ToneMapAndToneOut) {
   std::string dir = test::tempDir("cli");
   std::string model = test::dataPath("spot.obj");
-  CliRun levels = hatch(model + " -o " + dir + "/l.svg --tone levels --stats" + kFast, dir);
-  CliRun continuous = hatch(model + " -o " + dir + "/c.svg --stats" + kFast, dir);
-  ASSERT_EQ(levels.code, 0) << levels.err;
-  ASSERT_EQ(continuous.code, 0) << continuous.err;
-  EXPECT_NE(levels.out.find("\"hatch_shadow\""), std::string::npos);
-  EXPECT_EQ(continuous.out.find("\"hatch_shadow\""), std::string::npos);
-  EXPECT_NE(slurp(dir + "/l.svg"), slurp(dir + "/c.svg"));
-  EXPECT_EQ(hatch(model + " -o " + dir + "/x.svg --tone stepped", dir).code, 2);
+  CliRun triple = hatch(model + " -o " + dir + "/t.svg --tone-map triple --tone-out " + dir + "/t.png --stats" + kFast,
+                        dir);
+  ASSERT_EQ(triple.code, 0) << triple.err;
+  EXPECT_NE(triple.out.find("\"diagonal\""), std::string::npos);  // the third family's pass
+  const std::string png = slurp(dir + "/t.png");
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  auto be32 = [&](size_t at) {
+    return (unsigned char)png[at] << 24 | (unsigned char)png[at + 1] << 16 | (unsigned char)png[at + 2] << 8 |
+           (unsigned char)png[at + 3];
+  };
+  EXPECT_EQ(be32(16), 800);  // IHDR width and height: the 800 x 800 px page
+  EXPECT_EQ(be32(20), 800);
+  EXPECT_NE(slurp(dir + "/t.svg").find("toneMap=triple;smooth"), std::string::npos);
+  CliRun plain = hatch(model + " -o " + dir + "/p.svg" + kFast, dir);
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_NE(slurp(dir + "/p.svg").find("toneMap=smooth;smooth"), std::string::npos);
+  EXPECT_NE(test::svgBody(slurp(dir + "/t.svg")), test::svgBody(slurp(dir + "/p.svg")));
+
+  writeText(dir + "/bad.toml", "name = \"x\"\n[[level]]\ncosine = 0.5\ntone = 0\nfamilies = 0\n");
+  CliRun bad = hatch(model + " -o " + dir + "/x.svg --tone-map " + dir + "/bad.toml", dir);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_NE(bad.err.find("bad.toml"), std::string::npos) << bad.err;
+  EXPECT_EQ(hatch(model + " -o " + dir + "/x.svg --tone-map sepia", dir).code, 2);
+  EXPECT_EQ(hatch(model + " -o " + dir + "/x.svg --tone-out " + dir + "/x.svg", dir).code, 2);
   EXPECT_FALSE(fs::exists(dir + "/x.svg"));
 }
 

@@ -100,7 +100,8 @@ TEST(CrossField, UnorientedFieldDoesNotCancel) {
 }
 
 TEST(Tone, LevelsFollowThePaperRules) {
-  IllustrationParams p;  // theta1 0.8, theta2 0.45, band 0.12
+  IllustrationParams p;  // theta2 0.45, band 0.12
+  p.theta1 = 0.8;
   EXPECT_EQ(classifyTone(0.95, 0.95, p), ToneLevel::Highlight);
   EXPECT_EQ(classifyTone(0.8, 0.8, p), ToneLevel::Midtone);  // theta2 <= d <= theta1
   EXPECT_EQ(classifyTone(0.45, 0.45, p), ToneLevel::Midtone);

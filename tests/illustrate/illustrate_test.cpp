@@ -129,18 +129,18 @@ TEST(Illustrate, LightSetsTheSide) {
   }
 }
 
-// The tone spacing modes compared (printed; the default must not be worse on tone).
-TEST(Illustrate, ContinuousToneVersusLevels) {
+// The built-in tone maps compared (printed; the default must not be worse on tone).
+TEST(Illustrate, SmoothToneMapVersusPaperSteps) {
   for (const ModelCase& m : qualityModels()) {
     const Scene scene = makeScene(m.soup, CameraParams{}, 12000);
     double rho[2] = {0, 0};
-    for (bool continuous : {false, true}) {
+    for (int smooth : {0, 1}) {
       IllustrationParams p = defaultParams(StrokeStyle::Lines);
-      p.continuousTone = continuous;
+      p.toneMap = builtinToneMap(smooth ? "smooth" : "paper", p.theta1, p.theta2, p.penWidth, p.spacing,
+                                 p.crossSpacing);
       const Quality q = measure(scene, illustrateScene(scene, p), p);
-      std::printf("[ quality ] %-6s lines %-10s %s\n", m.name.c_str(), continuous ? "continuous" : "levels",
-                  describe(q).c_str());
-      rho[continuous] = q.spearman;
+      std::printf("[ quality ] %-6s lines %-10s %s\n", m.name.c_str(), smooth ? "smooth" : "paper", describe(q).c_str());
+      rho[smooth] = q.spearman;
     }
     EXPECT_GE(rho[1], rho[0] - 0.01) << m.name;
   }

@@ -39,6 +39,7 @@ struct ViewResult {
   std::string error;                             // when failed: one line, file and cause
   Camera camera;                                 // when ok
   Json stats = Json::object();                   // when ok: the --stats object
+  TargetTone targetTone;                          // when ok: RenderResult::targetTone
 };
 
 struct JobHooks {

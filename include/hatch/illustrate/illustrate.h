@@ -9,6 +9,7 @@
 #include "hatch/core/types.h"
 #include "hatch/draw/drawing.h"
 #include "hatch/core/particles.h"
+#include "hatch/illustrate/tone_map.h"
 #include "hatch/view/camera.h"
 #include "hatch/view/depth_buffer.h"
 
@@ -21,7 +22,7 @@ enum class NormalSource { Triangle, Sph };
 
 struct IllustrationParams {
   // Tone (paper: d_i = -<d_view, n_T>, thresholds theta1 > theta2)
-  double theta1 = 0.8;            // d > theta1: highlight, no ink
+  double theta1 = 0.9;            // d > theta1: highlight, no ink (the brightest 25 degrees around the light)
   double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
   double silhouetteBand = 0.12;   // 0 < d < band: silhouette (paper: both fields, thick; lines: thick contour lines)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
@@ -39,19 +40,31 @@ struct IllustrationParams {
   // Paper style
   double segmentLength = 2.0;
   // Lines style
-  double spacing = 1.2;           // d_sep in midtones; shadows are denser (and cross-hatched)
-  bool continuousTone = true;     // d_sep follows the tone: 1 / d_sep linear in the tone cosine from
-                                  // 1.5 x spacing at theta1 to 0.55 x spacing at theta2 and 0.45 x at 0,
-                                  // cross lines from crossSpacing at theta2 to 0.6 x at 0 (hatch_lines.h)
-                                  // (false, --tone levels: the paper's steps, spacing then spacing / 2)
+  double spacing = 1.2;           // the built-in maps' midtone: tone pen / spacing (tone_map.h)
   double minLength = 3.0;         // no line shorter than this: shorter ones leave fragments between
                                   // converging lines (lower coherence, same tone); 5 costs small
                                   // features their tone
-  double crossSpacing = 1.2;      // d_sep of the cross-field lines (shadows and silhouettes)
+  double crossSpacing = 1.2;      // the paper map's shadow: cross lines at this spacing (tone_map.h)
+  // The tonal value map both styles draw (tone_map.h); none: "smooth", built from
+  // theta1, theta2, penWidth, spacing and crossSpacing (toneMapFor).
+  std::optional<ToneMap> toneMap;
+  int targetToneCols = 0;         // > 0: Illustration::target gets the target tone, this many columns
+};
+
+// The map params draw: params.toneMap, or the style's built-in default.
+ToneMap toneMapFor(const IllustrationParams& params);
+
+// The tone the drawing aims at, per pixel (row-major, row 0 at the top, over the
+// camera's drawing area): the tonal value map's target ink coverage (0 paper, 1 full
+// ink) at the visible surface's tone cosine, 0 where no surface is seen.
+struct TargetTone {
+  int cols = 0, rows = 0;
+  std::vector<float> tone;
 };
 
 struct Illustration {
   Layer hatch, cross, silhouette;
+  TargetTone target;               // empty unless params.targetToneCols > 0
   Json stats = Json::object();    // counts the stage wants in --stats
 };
 

@@ -75,4 +75,8 @@ struct GrayImage {
 };
 GrayImage rasterize(const Drawing& drawing, double pixelsPerUnit);
 
+// An 8-bit grey PNG of `ink` (cols x rows, row-major, 0 paper .. 1 full ink, written
+// as 255 .. 0: black = full ink). Throws Error(Usage) on an empty or mis-sized image.
+std::string greyPngBytes(int cols, int rows, const std::vector<float>& ink);
+
 }  // namespace hatch
