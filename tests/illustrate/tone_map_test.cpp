@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hatch/core/error.h"
+#include "hatch/illustrate/illustrate.h"
 #include "hatch/illustrate/tone_map.h"
 #include "mesh_suite.h"
 #include "scene.h"
@@ -67,6 +68,20 @@ TEST(ToneMap, BuiltinAndShippedMapsFollowTheRules) {
   const std::vector<ToneMap> files = shipped();
   EXPECT_GE(files.size(), 2u);
   for (const ToneMap& m : files) checkRules(m);
+  // The shipped files write out the built-in maps at the default options.
+  const IllustrationParams d;
+  for (const ToneMap& file : files) {
+    const ToneMap built = builtinToneMap(file.name == "paper-steps" ? "paper" : file.name, d.theta1, d.theta2,
+                                         d.penWidth, d.spacing, d.crossSpacing);
+    ASSERT_EQ(file.levels.size(), built.levels.size()) << file.name;
+    EXPECT_EQ(file.blend, built.blend) << file.name;
+    EXPECT_NEAR(file.darkest, built.darkest, 1e-6) << file.name;
+    for (size_t i = 0; i < built.levels.size(); ++i) {
+      EXPECT_NEAR(file.levels[i].cosine, built.levels[i].cosine, 1e-6) << file.name << " level " << i;
+      EXPECT_NEAR(file.levels[i].tone, built.levels[i].tone, 1e-6) << file.name << " level " << i;
+      EXPECT_EQ(file.levels[i].families, built.levels[i].families) << file.name << " level " << i;
+    }
+  }
 }
 
 TEST(ToneMap, PaperMapIsThePapersLevels) {

@@ -22,7 +22,7 @@ enum class NormalSource { Triangle, Sph };
 
 struct IllustrationParams {
   // Tone (paper: d_i = -<d_view, n_T>, thresholds theta1 > theta2)
-  double theta1 = 0.9;            // d > theta1: highlight, no ink (the brightest 25 degrees around the light)
+  double theta1 = 0.85;           // d > theta1: highlight, no ink (the brightest 32 degrees around the light)
   double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
   double silhouetteBand = 0.12;   // 0 < d < band: silhouette (paper: both fields, thick; lines: thick contour lines)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
