@@ -87,4 +87,4 @@ target_link_libraries(compare_fields PRIVATE hatch::hatch nanoflann::nanoflann)
 # and presets (--config NAME) in P/share/hatch/{plotters,presets}, found from P/bin/hatch
 # (app/main.cpp: dataDirs), so the two paths stay literal.
 install(TARGETS hatch RUNTIME DESTINATION bin)
-install(DIRECTORY data/plotters data/presets DESTINATION share/hatch FILES_MATCHING PATTERN "*.toml")
+install(DIRECTORY data/plotters data/presets data/tone-maps DESTINATION share/hatch FILES_MATCHING PATTERN "*.toml")
