@@ -72,9 +72,12 @@ TEST(Illustrate, ToneInkAndCoherencePerModelAndStyle) {
       stroke[style == StrokeStyle::Lines] = q.meanStroke;
     }
     // The structure tensor sees the orientation of the ink, which both styles take from
-    // the same field: the lines are at least as coherent; their strokes are far longer.
+    // the same field: the lines are at least as coherent; their strokes are far longer
+    // than the paper's segments (whose length grows up to 3 x where the tone map needs
+    // more ink than one segment per particle gives: paper_strokes.cpp).
     EXPECT_GT(coherence[1], coherence[0] - 0.02) << m.name;
-    EXPECT_GT(stroke[1], 5.0 * stroke[0]) << m.name;
+    EXPECT_GT(stroke[1], 5.0 * IllustrationParams{}.segmentLength) << m.name;
+    EXPECT_GT(stroke[1], 3.0 * stroke[0]) << m.name;
   }
 }
 
