@@ -69,8 +69,11 @@ void writeInside(const ModelJob& job, const Drawing& drawing, const std::string&
   writeDrawing(drawing, path, output);
 }
 
-ViewResult runView(const PreparedModel& model, const ModelJob& job, const ViewJob& view, RenderParams params,
-                   const OutputParams& output, Logger* log, const JobHooks& hooks) {
+// `record` gets the view's result inside the same guarded write as its files, so a
+// shutdown that holds the writes never finds a file written but not recorded.
+void runView(const PreparedModel& model, const ModelJob& job, const ViewJob& view, RenderParams params,
+             const OutputParams& output, Logger* log, const JobHooks& hooks,
+             const std::function<void(ViewResult)>& record) {
   params.camera.azimuthDeg = view.azimuthDeg;
   params.camera.elevationDeg = view.elevationDeg;
   FrameCallback onFrame;
@@ -82,19 +85,19 @@ ViewResult runView(const PreparedModel& model, const ModelJob& job, const ViewJo
     };
   RenderResult rendered = renderView(model, params, log, onFrame);
   if (hooks.onStage) hooks.onStage("write");
+  ViewResult r;
+  r.status = JobStatus::Ok;
+  r.camera = rendered.camera;
+  r.targetTone = std::move(rendered.targetTone);
+  r.stats = std::move(rendered.stats);
   guarded(hooks, [&] {
     for (const std::string& out : view.outputs) writeInside(job, rendered.drawing, out, output);
     if (!view.stampPath.empty()) {
       if (!job.outputRoot.empty()) prepareOutputPath(job.outputRoot, view.stampPath);
       writeFileAtomic(view.stampPath, view.stamp + "\n");
     }
+    record(std::move(r));
   });
-  ViewResult r;
-  r.status = JobStatus::Ok;
-  r.camera = rendered.camera;
-  r.targetTone = std::move(rendered.targetTone);
-  r.stats = std::move(rendered.stats);
-  return r;
 }
 
 }  // namespace
@@ -174,7 +177,8 @@ std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& par
       }
       if (hooks.onStage) hooks.onStage("view " + std::to_string(v + 1) + "/" + std::to_string(job.views.size()));
       try {
-        results.put(v, runView(*model, job, job.views[v], viewParams, output, log, hooks));
+        runView(*model, job, job.views[v], viewParams, output, log, hooks,
+                [&](ViewResult r) { results.put(v, std::move(r)); });
       } catch (...) {
         results.put(v, failureOf(std::current_exception(), job.input));
       }
