@@ -9,6 +9,9 @@ Runs `hatch MODEL -o X.svg --stats` for every row, thread count and binary, alte
 medians. Wall is measured around the process, CPU (user + system) and peak RSS from its
 rusage; the stage columns are --stats "seconds" (wall) and "cpu_seconds" (all threads).
 Generated models (midpoint subdivisions) are written to --ladder once.
+Where `blender` is installed (never needed to build or test hatch), each repetition of a row without
+extra arguments also runs Blender Freestyle drawing outlines only (scripts/freestyle_svg.py) on the
+same model, and its row gives wall, CPU and peak RSS, with hatch's two-thread wall and RSS as ratios.
 Standard library only.
 """
 import argparse
@@ -69,6 +72,30 @@ def run_once(binary, model, extra, threads, out):
             **{"cpu " + k: v for k, v in stats.get("cpu_seconds", {}).items()}}
 
 
+def run_freestyle(model, out):
+    """Blender Freestyle, outlines only, on MODEL: wall, CPU, peak RSS of the whole process."""
+    cmd = ["blender", "-b", "--factory-startup", "-noaudio", "-P", os.path.join(HERE, "freestyle_svg.py"), "--",
+           model, out]
+    start = time.perf_counter()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.perf_counter() - start
+    if status != 0 or not os.path.exists(out):
+        sys.exit(f"bench: {' '.join(cmd)} failed (status {status})")
+    os.remove(out)
+    return {"wall": wall, "cpu": usage.ru_utime + usage.ru_stime, "rss": usage.ru_maxrss / 1024.0}
+
+
+def print_freestyle(name, runs, hatch):
+    """The Freestyle row of NAME and hatch's medians (two threads where run) as fractions of it."""
+    med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
+    mine = hatch.get((0, max(t for _, t in hatch)))
+    mw = statistics.median(r["wall"] for r in mine)
+    mr = statistics.median(r["rss"] for r in mine)
+    print(f"{name + ' / Freestyle':32s} {'-':>3s} {'-':>3s} {'':7s} {'':7s} {med['wall']:7.3f} {med['cpu']:7.3f} "
+          f"{med['rss']:7.1f}  hatch/Freestyle: wall {mw / med['wall']:.3f}, RSS {mr / med['rss']:.3f}", flush=True)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin", action="append", required=True)
@@ -87,7 +114,8 @@ def main():
     print(f"# {os.uname().nodename}, {os.cpu_count()} CPUs, load average at start "
           f"{' '.join(f'{x:.2f}' for x in os.getloadavg())}; medians of {a.reps}, alternating "
           f"{len(a.bin)} binar{'y' if len(a.bin) == 1 else 'ies'} x threads {a.threads}")
-    if shutil.which("blender") is None:
+    freestyle = shutil.which("blender") is not None
+    if not freestyle:
         print("# blender is not installed: the Freestyle peer was not run")
     for i, b in enumerate(a.bin):
         print(f"# bin {i}: {b}")
@@ -96,17 +124,21 @@ def main():
     print(head + " ".join(f"{s[:7]:>7s}" for s in STAGES) + "  | CPU: " + " ".join(f"{s[:7]:>7s}" for s in STAGES))
     out = os.path.join(tempfile.mkdtemp(prefix="hatch-bench-"), "out.svg")
     for name, path, extra, _ in rows:
-        runs = {}
+        runs, peer = {}, []
         for _ in range(a.reps):
             for t in threads:
                 for i, b in enumerate(a.bin):
                     runs.setdefault((i, t), []).append(run_once(b, path, extra, t, out))
+            if freestyle and not extra:
+                peer.append(run_freestyle(path, out))
         for (i, t), rs in sorted(runs.items(), key=lambda kv: (kv[0][1], kv[0][0])):
             med = {k: statistics.median(r[k] for r in rs) for k in rs[0]}
             cells = " ".join(f"{med.get(s, float('nan')):7.3f}" for s in STAGES) + "  |      " + \
                 " ".join(f"{med.get('cpu ' + s, float('nan')):7.3f}" for s in STAGES)
             print(f"{name:32s} {i:3d} {t:3d} {int(med['faces']):7d} {int(med['particles']):7d} {med['wall']:7.3f} "
                   f"{med['cpu']:7.3f} {med['rss']:7.1f} {cells}", flush=True)
+        if peer:
+            print_freestyle(name, peer, runs)
     print(f"# load average at end {' '.join(f'{x:.2f}' for x in os.getloadavg())}")
 
 
