@@ -19,7 +19,7 @@ namespace {
 using KdTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, detail::PointCloud>, detail::PointCloud, 3, size_t>;
 
-constexpr int kMaxNeighbours = 64;
+constexpr int kMaxNeighbours = static_cast<int>(FieldNeighbours::kMax);
 
 // Unit velocity direction, or zero for a (numerically) resting particle.
 Vec3 unitOrZero(const Vec3& v) {
@@ -118,14 +118,27 @@ FieldFrame CrossField::fieldAtParticle(size_t i) const {
   return f;
 }
 
+FieldNeighbours CrossField::neighbours(const Vec3& p) const {
+  FieldNeighbours near;
+  near.count = impl_->nearest(p, near.index, near.d2);
+  return near;
+}
+
 Vec3 CrossField::normalAt(const Vec3& p, int triangle) const {
+  const Impl& m = *impl_;
+  if (!m.smooth && triangle >= 0 && m.surface->normal(triangle).squaredNorm() > 0.0)
+    return m.surface->normal(triangle);
+  return normalAt(p, triangle, neighbours(p));
+}
+
+Vec3 CrossField::normalAt(const Vec3&, int triangle, const FieldNeighbours& near) const {
   const Impl& m = *impl_;
   const Vec3 nt = triangle >= 0 ? m.surface->normal(triangle) : Vec3::Zero();
   if (!m.smooth && nt.squaredNorm() > 0.0) return nt;
   // Sign-aligned kernel average of the particle normals (also the fallback on a degenerate triangle).
-  size_t idx[kMaxNeighbours];
-  double d2[kMaxNeighbours];
-  const size_t k = m.nearest(p, idx, d2);
+  const size_t* idx = near.index;
+  const double* d2 = near.d2;
+  const size_t k = near.count;
   if (k == 0) return nt;
   const double r2 = std::max(d2[k - 1], 1e-300);
   const Vec3 ref = nt.squaredNorm() > 0.0 ? nt : m.normal[idx[0]];
@@ -139,15 +152,22 @@ Vec3 CrossField::normalAt(const Vec3& p, int triangle) const {
   return sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : ref;
 }
 
-FieldFrame CrossField::fieldAt(const Vec3& p, int triangle) const { return fieldAt(p, normalAt(p, triangle)); }
+FieldFrame CrossField::fieldAt(const Vec3& p, int triangle) const {
+  const FieldNeighbours near = neighbours(p);
+  return fieldAt(p, normalAt(p, triangle, near), near);
+}
 
 FieldFrame CrossField::fieldAt(const Vec3& p, const Vec3& normal) const {
+  return fieldAt(p, normal, neighbours(p));
+}
+
+FieldFrame CrossField::fieldAt(const Vec3& p, const Vec3& normal, const FieldNeighbours& near) const {
   const Impl& m = *impl_;
   FieldFrame f;
   f.normal = normal;
-  size_t idx[kMaxNeighbours];
-  double d2[kMaxNeighbours];
-  const size_t k = m.nearest(p, idx, d2);
+  const size_t* idx = near.index;
+  const double* d2 = near.d2;
+  const size_t k = near.count;
   if (k == 0 || normal.squaredNorm() == 0.0) return f;
   Vec3 e1, e2;
   tangentBasis(normal, e1, e2);

@@ -69,15 +69,6 @@ struct PassCounts {
 enum Stop { kOccluded, kTone, kNear, kSingular, kBoundary, kLength, kStops };
 const char* const kStopNames[kStops] = {"occluded", "tone", "spacing", "singular", "boundary", "length"};
 
-// Fixed pseudo-random number in [0, 1) for line `id` (splitmix64).
-double staggerOf(int id) {
-  std::uint64_t z = static_cast<std::uint64_t>(id) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-}
-
 class LineHatcher {
  public:
   LineHatcher(const IllustrationContext& ctx, Illustration& out);
@@ -124,7 +115,7 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ct
 // line's staggered cosine, as evenly spaced lines of the pen; 0 where it does not draw.
 double LineHatcher::dsepAt(const Pass& pass, const Tone& tone) const {
   if (pass.family == 0) return tone.level == ToneLevel::Silhouette ? pass.dsepMin : 0.0;
-  const double c = familyCoverage(ctx_.toneMap, tone.light + kStagger * stagger_, pass.family);
+  const double c = ctx_.coverage(tone.light + kStagger * stagger_, pass.family);
   return c >= kMinCoverage ? kSpacingGain * ctx_.mm(ctx_.params.penWidth) / c : 0.0;
 }
 
@@ -134,7 +125,8 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   s.position = sp.position;
   s.triangle = sp.triangle;
   s.xy = ctx_.camera.toDrawing(sp.position).head<2>();
-  const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle);
+  const FieldNeighbours near = ctx_.field.neighbours(sp.position);
+  const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle, near);
   s.tone = toneAt(sp.position, n, ctx_.camera, ctx_.params);
   s.dsep = dsepAt(pass, s.tone);
   if (s.dsep <= 0.0) return s;
@@ -147,7 +139,7 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
     if (len > 1e-9) s.dir = c / len;
     return s;
   }
-  const FieldFrame f = ctx_.field.fieldAt(sp.position, n);
+  const FieldFrame f = ctx_.field.fieldAt(sp.position, n, near);
   s.coherence = f.coherence;
   s.dir = pass.follow == Follow::Cross      ? f.cross
           : pass.follow == Follow::Diagonal ? Vec3((f.direction + f.cross).normalized())
@@ -240,7 +232,7 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
   if (!(xy.x() >= 0.0 && xy.y() >= 0.0 && xy.x() <= ctx_.camera.width && xy.y() <= ctx_.camera.height)) return false;
   DrawingGrid& grid = grids_[pass.grid];
   if (grid.near(xy, 0.95 * pass.dsepMin, -1, 0.0, 0.0)) return false;
-  stagger_ = staggerOf(nextLine_);
+  stagger_ = uniformOf(static_cast<std::uint64_t>(nextLine_));
   const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
   if (sp.triangle < 0) return false;
   LineSample seed = evaluate(sp, pass);
@@ -304,11 +296,11 @@ void LineHatcher::run() {
     if (!(start > 0.0)) break;
     // Coverage never falls with darkness (tone_map.h): densest at d = 0, lightest
     // where the family fades in.
-    const double densest = familyCoverage(ctx_.toneMap, 0.0, family.family);
+    const double densest = ctx_.coverage(0.0, family.family);
     if (densest < kMinCoverage) continue;
     Pass pass = family;
     pass.dsepMin = pen / densest;
-    pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, familyCoverage(ctx_.toneMap, start, family.family)));
+    pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, ctx_.coverage(start, family.family)));
     passes.push_back(pass);
   }
   // The rim: thick lines along the contour inside the silhouette band, a thick stroke's

@@ -103,7 +103,9 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   const CrossField field(particles, surface, params.normals, kFieldNeighbours, smooth);
   const StrokeVisibility visibility(soup, camera, depth);
   const ToneMap toneMap = toneMapFor(params);
-  const detail::IllustrationContext ctx{soup, surface, particles, camera, depth, params, field, visibility, toneMap};
+  const FamilyCoverage coverage(toneMap);
+  const detail::IllustrationContext ctx{soup,   surface,    particles, camera,  depth,
+                                        params, field, visibility, toneMap, coverage};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
   out.stats["depth_tolerance"] = visibility.baseTolerance();
 

@@ -12,16 +12,6 @@
 namespace hatch::detail {
 namespace {
 
-// Fixed pseudo-random number in [0, 1) for particle i and family j (splitmix64):
-// the same particles draw whatever the thread count.
-double uniformOf(size_t i, int j) {
-  std::uint64_t z = static_cast<std::uint64_t>(i) * 4 + static_cast<std::uint64_t>(j) + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
-}
-
 // Drawing area per particle at p: the particle's share of the surface (spacing^2)
 // seen through the camera, foreshortening and perspective included.
 double drawingAreaPerParticle(const IllustrationContext& ctx, const Vec3& p, const Vec3& normal) {
@@ -44,7 +34,7 @@ double segmentScale(const IllustrationContext& ctx, size_t i, int family, double
   const double ink = ctx.mm(ctx.params.segmentLength) * w + 0.25 * M_PI * w * w;
   const double want = coverage * area / ink;
   if (want >= 1.0) return std::min(want, kMaxGrowth);
-  return uniformOf(i, family) < want ? 1.0 : 0.0;
+  return uniformOf(static_cast<std::uint64_t>(i) * 4 + static_cast<std::uint64_t>(family)) < want ? 1.0 : 0.0;
 }
 
 struct Segment {
@@ -108,7 +98,7 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
   const Vec3 diagonal = (f.direction + f.crossRaw).normalized();
   const Vec3* dirs[3] = {&f.direction, &f.crossRaw, &diagonal};
   for (int j = 1; j <= familiesAt(ctx.toneMap, tone.light); ++j) {
-    const double scale = segmentScale(ctx, i, j, familyCoverage(ctx.toneMap, tone.light, j), area);
+    const double scale = segmentScale(ctx, i, j, ctx.coverage(tone.light, j), area);
     if (scale > 0.0) segmentPieces(ctx, p, *dirs[j - 1], f.normal, tone.view, j == 1 ? 0 : 1, scale, r);
   }
   return r;

@@ -3,6 +3,7 @@
 // and turning a drawing-space polyline into layer strokes (taper, thick passes).
 // Points are drawing coordinates (Camera::toDrawing x, y); lengths drawing units.
 
+#include <cstdint>
 #include <vector>
 
 #include "hatch/core/types.h"
@@ -23,8 +24,19 @@ struct IllustrationContext {
   const CrossField& field;
   const StrokeVisibility& visibility;
   const ToneMap& toneMap;             // what each tone level draws (tone_map.h)
+  const FamilyCoverage& coverage;     // the coverage toneMap asks of each family
   double mm(double lengthMm) const { return lengthMm * params.unitsPerMm; }  // paper mm -> drawing units
 };
+
+// Fixed pseudo-random number in [0, 1) for `key` (splitmix64 of key + the golden
+// gamma): what a line or a particle draws depends on its number, not on the thread.
+inline double uniformOf(std::uint64_t key) {
+  std::uint64_t z = key + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+}
 
 // The polyline moved sideways by `offset` drawing units (left of the direction of
 // travel is positive), each vertex along the mean normal of its two segments.

@@ -120,15 +120,24 @@ double targetTone(const ToneMap& map, double d) {
 
 int familiesAt(const ToneMap& map, double d) { return map.levels[static_cast<size_t>(toneLevelAt(map, d))].families; }
 
-double familyCoverage(const ToneMap& map, double d, int family) {
-  const int k = familiesAt(map, d);
-  if (family < 1 || family > k) return 0.0;
+FamilyCoverage::FamilyCoverage(const ToneMap& map) : map_(&map) {
   const std::array<double, kMaxFamilies> frozen = frozenCoverage(map);
-  if (family < k) return frozen[static_cast<size_t>(family) - 1];
+  std::copy(frozen.begin(), frozen.end(), frozen_.begin());
   double kept = 1.0;
-  for (int i = 1; i < family; ++i) kept *= 1.0 - frozen[static_cast<size_t>(i) - 1];
-  return std::clamp(1.0 - (1.0 - targetTone(map, d)) / kept, 0.0, 1.0);
+  for (int j = 1; j <= kMaxFamilies; ++j) {
+    kept_[static_cast<size_t>(j)] = kept;
+    kept *= 1.0 - frozen_[static_cast<size_t>(j) - 1];
+  }
 }
+
+double FamilyCoverage::operator()(double d, int family) const {
+  const int k = familiesAt(*map_, d);
+  if (family < 1 || family > k) return 0.0;
+  if (family < k) return frozen_[static_cast<size_t>(family) - 1];
+  return std::clamp(1.0 - (1.0 - targetTone(*map_, d)) / kept_[static_cast<size_t>(family)], 0.0, 1.0);
+}
+
+double familyCoverage(const ToneMap& map, double d, int family) { return FamilyCoverage(map)(d, family); }
 
 double familyStart(const ToneMap& map, int family) {
   for (const ToneMapLevel& l : map.levels)

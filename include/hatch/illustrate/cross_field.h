@@ -38,6 +38,15 @@ struct FieldFrame {
   double coherence = 0.0;         // [0, 1]; 0: undefined (direction and cross are then zero)
 };
 
+// The particles nearest a point, nearest first (CrossField::neighbours): one query
+// serves normalAt and fieldAt at the same point.
+struct FieldNeighbours {
+  static constexpr size_t kMax = 64;
+  size_t count = 0;
+  size_t index[kMax];
+  double d2[kMax];  // squared distances
+};
+
 class CrossField {
  public:
   // Keeps copies of what it needs. With NormalSource::Sph and an empty
@@ -65,6 +74,10 @@ class CrossField {
   FieldFrame fieldAt(const Vec3& p, int triangle) const;
   // Interpolated fields at p in the tangent plane of the given unit normal.
   FieldFrame fieldAt(const Vec3& p, const Vec3& normal) const;
+  // The same two from the neighbours(p) of the same point p.
+  FieldNeighbours neighbours(const Vec3& p) const;
+  Vec3 normalAt(const Vec3& p, int triangle, const FieldNeighbours& near) const;
+  FieldFrame fieldAt(const Vec3& p, const Vec3& normal, const FieldNeighbours& near) const;
 
  private:
   struct Impl;

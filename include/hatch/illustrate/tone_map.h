@@ -17,6 +17,7 @@
 // that 1 - tone = prod_j (1 - c_j) and no family's coverage ever falls with darkness
 // (evenly spaced lines can densify along their flow but cannot thin out).
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,18 @@ double targetTone(const ToneMap& map, double d);
 int familiesAt(const ToneMap& map, double d);
 // Coverage family j (1-based) must give at d (0 where it is not drawn), by the rule above.
 double familyCoverage(const ToneMap& map, double d, int family);
+// familyCoverage with what depends on the map alone (the coverage each lighter family
+// keeps) computed once; the same values. Refers to `map`, which must outlive it.
+class FamilyCoverage {
+ public:
+  explicit FamilyCoverage(const ToneMap& map);
+  double operator()(double d, int family) const;
+
+ private:
+  const ToneMap* map_;
+  std::array<double, 3> frozen_{};  // the coverage family j keeps once family j + 1 has started
+  std::array<double, 4> kept_{};    // prod_{i < j} (1 - frozen_i): the paper the lighter families leave
+};
 // The cosine where family j starts (0 when the map never draws it).
 double familyStart(const ToneMap& map, int family);
 // Canonical text of the map without spaces (provenance): name;blend;darkest,T;level,cosine,tone,families;...
