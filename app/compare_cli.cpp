@@ -11,14 +11,17 @@
 #include "hatch/core/error.h"
 
 namespace {
-constexpr int kWithin = 0, kBeyond = 1, kUnreadable = 2;
+// As diff(1) and cmp(1): 2 is any trouble (unreadable input, bad usage, the difference image not
+// written), so a script never mistakes a failure to compare for a verdict.
+constexpr int kWithin = 0, kBeyond = 1, kTrouble = 2;
 }
 
 int runCompare(int argc, char** argv) {
   std::string a, b, diffPng;
   hatch::CompareParams params;
   CLI::App app{"hatch compare: compare two plotter SVGs layer by layer (strokes, ink length, blurred ink density).\n"
-               "Exit codes: 0 within tolerance, 1 beyond it, 2 unreadable input or bad usage."};
+               "Exit codes: 0 within tolerance, 1 beyond it, 2 unreadable input, bad usage or an unwritable "
+               "--diff-png."};
   app.name("hatch compare");
   app.add_option("A", a, "Reference SVG")->required();
   app.add_option("B", b, "SVG to compare with it")->required();
@@ -33,7 +36,7 @@ int runCompare(int argc, char** argv) {
     return kWithin;
   } catch (const CLI::ParseError& e) {
     std::cerr << "hatch compare: " << e.what() << " (see hatch compare --help)\n";
-    return kUnreadable;
+    return kTrouble;
   }
   try {
     const hatch::PlotDrawing da = hatch::readPlotSvg(a), db = hatch::readPlotSvg(b);
@@ -43,9 +46,9 @@ int runCompare(int argc, char** argv) {
     return c.within() ? kWithin : kBeyond;
   } catch (const hatch::Error& e) {
     std::cerr << "hatch compare: " << e.what() << "\n";
-    return e.kind() == hatch::Error::Kind::Output ? kBeyond : kUnreadable;
+    return kTrouble;
   } catch (const std::exception& e) {
     std::cerr << "hatch compare: " << e.what() << "\n";
-    return kUnreadable;
+    return kTrouble;
   }
 }

@@ -102,7 +102,9 @@ void meshInput(const std::string& extension, std::string_view bytes) {
 void svgInput(std::string_view bytes) {
   try {
     const PlotDrawing d = parsePlotSvg(bytes, "fuzz.svg");
-    (void)compareDrawings(d, d);
+    CompareParams coarse;  // the same code on 1/16 of the pixels: runs stay short under the sanitizers
+    coarse.pixelsPerMm = 1;
+    (void)compareDrawings(d, d, coarse);
   } catch (const Error&) {
   }
 }

@@ -15,7 +15,8 @@ namespace hatch::fuzz {
 // by loadMesh and welded as a render does.
 void meshInput(const std::string& extension, std::string_view bytes);
 
-// The bytes as an SVG read by hatch compare (parsePlotSvg), compared with itself.
+// The bytes as an SVG read by hatch compare (parsePlotSvg), compared with itself on a
+// raster of 1 px/mm.
 void svgInput(std::string_view bytes);
 
 // The bytes, split at NUL and newline bytes, as hatch's arguments after `MODEL -o

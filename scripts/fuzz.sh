@@ -8,6 +8,9 @@
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in build-fuzz/findings/TARGET/: fix
 # them, then copy each into tests/fuzz_corpus/TARGET/, which the normal suite replays
 # (FuzzCorpus.*). Not run by CI; needs clang-14, libclang-rt-14-dev and libomp-14-dev.
+# FUZZ_TIMEOUT (default 20) is libFuzzer's -timeout, in wall-clock seconds: at nice 19 on a
+# busy machine a run gets a few % of a core, so raise it there and replay each timeout-*
+# in a Release build to measure its CPU time before calling it a hang.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -53,7 +56,8 @@ for t in "${targets[@]}"; do
   extra=()
   [ -d "$root/tests/fuzz_corpus/$t" ] && extra=("$root/tests/fuzz_corpus/$t")
   nice -n 19 "$build/fuzz/fuzz_$t" "$corpus" "$seeds/$t" "${extra[@]}" -max_total_time="$seconds" -max_len=65536 \
-    -timeout=20 -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 >"$build/fuzz_$t.log" 2>&1 || true
+    -timeout="${FUZZ_TIMEOUT:-20}" -rss_limit_mb=2048 -artifact_prefix="$findings/" -print_final_stats=1 \
+    >"$build/fuzz_$t.log" 2>&1 || true
   echo "fuzz.sh: $t: $(grep -o 'stat::number_of_executed_units: *[0-9]*' "$build/fuzz_$t.log" | grep -o '[0-9]*$')" \
        "runs, $(find "$findings" -type f | wc -l) finding(s) in $findings (log: $build/fuzz_$t.log)"
 done

@@ -147,6 +147,7 @@ class Reader {
     if (++depth_ > kMaxDepth) fail(name_, "elements nested deeper than " + std::to_string(kMaxDepth));
     for (pugi::xml_node child : n.children()) {
       if (child.type() != pugi::node_element || hidden(child)) continue;
+      if (useDepth > 0) countPlacement();
       const std::string_view tag = localName(child);
       if (tag == "defs" || tag == "symbol" || tag == "clipPath" || tag == "mask" || tag == "marker" ||
           tag == "pattern" || tag == "metadata" || tag == "title" || tag == "desc" || tag == "style" || tag == "text")
@@ -170,12 +171,19 @@ class Reader {
     const auto found = ids_.find(href + 1);
     if (found == ids_.end() || found->second == n) return;
     const pugi::xml_node ref = found->second;
+    countPlacement();
     const Affine at = m * Affine{1, 0, 0, 1, lengthAttr(n, "x"), lengthAttr(n, "y")};
     const Affine placed = at * detail::parseTransform(ref.attribute("transform").value());
     const std::string_view tag = localName(ref);
     if (tag == "g" || tag == "symbol" || tag == "svg") walk(ref, placed, layer, useDepth + 1);
     else if (tag == "use") use(ref, placed, layer, useDepth + 1);
     else emit(layer, shape(ref, tag, placed));
+  }
+
+  void countPlacement() {
+    if (++placements_ > kMaxUsePlacements)
+      fail(name_, "<use> references expand to more than " + std::to_string(kMaxUsePlacements) +
+                      " elements (nested <use> multiply them)");
   }
 
   Polylines shape(const pugi::xml_node& n, std::string_view tag, const Affine& m) {
@@ -216,6 +224,7 @@ class Reader {
   std::string name_;
   PlotDrawing drawing_;
   size_t points_ = 0;
+  size_t placements_ = 0;  // elements placed through <use> so far (kMaxUsePlacements)
   int depth_ = 0;
   std::unordered_map<std::string, pugi::xml_node> ids_;  // built at the first <use>
 };

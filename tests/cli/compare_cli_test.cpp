@@ -69,5 +69,32 @@ TEST(CompareCli, UnreadableInputExitsTwoWithOneLineNamingTheFile) {
   EXPECT_EQ(compare(good + " " + good + " --tolerance x", dir).code, 2);
 }
 
+TEST(CompareCli, UseThatMultipliesIsRefusedWithExitTwo) {
+  // Nine levels of groups of ten <use> of the level below: 10^9 lines from 1.8 kB.
+  const std::string dir = test::tempDir("compare-cli");
+  const std::string laughs = std::string(HATCH_DATA_DIR) + "/../tests/fuzz_corpus/svg/use-billion-laughs.svg";
+  const auto r = compare(laughs + " " + kData + "transforms.svg", dir);
+  EXPECT_EQ(r.code, 2) << r.out << r.err;
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(laughs + ": <use> references expand to more than 1000000 elements"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(CompareCli, AnUnwritableDiffPngExitsTwoAfterTheReport) {
+  const std::string dir = test::tempDir("compare-cli");
+  const std::string file = kData + "inkscape_layers.svg", moved = kData + "inkscape_moved.svg";
+  for (const std::string& png : {dir + "/no-such-folder/diff.png", dir}) {
+    for (const std::string& b : {file, moved}) {  // within and beyond: the trouble wins, as with diff(1)
+      const auto r = compare(file + " " + b + " --diff-png " + png, dir);
+      EXPECT_EQ(r.code, 2) << png << "\n" << r.err;
+      EXPECT_EQ(test::lines(r.err), 1) << r.err;
+      EXPECT_NE(r.err.find(png), std::string::npos) << r.err;
+      EXPECT_EQ(test::lines(r.out), 4) << r.out;  // the report is printed before the image is written
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir + "/no-such-folder"));
+  EXPECT_TRUE(fs::is_directory(dir));
+}
+
 }  // namespace
 }  // namespace hatch

@@ -145,5 +145,38 @@ TEST(PlotSvg, MalformedInputThrowsNamingTheFile) {
   EXPECT_THROW(readPlotSvg(kData + "/missing.svg"), Error);
 }
 
+// Levels 1..depth of groups, each holding ten <use> of the level below; level 0 is one short line.
+std::string nestedUse(int depth) {
+  std::string defs = "<defs><line id=\"l0\" x2=\"1\"/>";
+  for (int level = 1; level <= depth; ++level) {
+    defs += "<g id=\"l" + std::to_string(level) + "\">";
+    for (int i = 0; i < 10; ++i)
+      defs += "<use href=\"#l" + std::to_string(level - 1) + "\" y=\"" + std::to_string(i) + "\"/>";
+    defs += "</g>";
+  }
+  return defs + "</defs><use href=\"#l" + std::to_string(depth) + "\"/>";
+}
+
+TEST(PlotSvg, NestedUseIsDrawnEveryTimeItIsPlaced) {
+  const PlotDrawing d = parse(nestedUse(3));
+  ASSERT_EQ(d.layers.size(), 1u);
+  EXPECT_EQ(d.layers[0].strokes.size(), 1000u);
+  EXPECT_NEAR(inkLength(d.layers[0]), 1000, 1e-9);
+}
+
+TEST(PlotSvg, UseThatMultipliesBeyondTheLimitIsRefused) {
+  // 10^8 lines from a file of 2 kB (a "billion laughs" of <use>): refused with the cause, not drawn.
+  const std::string svg = nestedUse(8);
+  ASSERT_LT(svg.size(), 2100u);
+  try {
+    parse(svg);
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error::Kind::Input);
+    EXPECT_NE(std::string(e.what()).find("<use> references expand to more than 1000000 elements"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace hatch

@@ -30,12 +30,17 @@ struct PlotDrawing {
 
 // Throws Error(Input) naming `name` and the cause: malformed XML (with the byte
 // offset), no <svg> root, malformed path data, points or transforms, a non-finite
-// coordinate, more than kMaxPlotPoints points.
+// coordinate, more than kMaxPlotPoints points, more than kMaxUsePlacements elements
+// placed through <use>.
 PlotDrawing parsePlotSvg(std::string_view text, const std::string& name);
 // The same on a file: also throws Error(Input) if it is missing or unreadable.
 PlotDrawing readPlotSvg(const std::string& path);
 
 inline constexpr size_t kMaxPlotPoints = 50'000'000;
+// Elements drawn through <use>, counted at every placement: nested <use> multiply (ten
+// <use> of a group of ten <use> of ... is 10^depth elements from a file of a few hundred
+// bytes), so a file that expands beyond this is refused before the work is done.
+inline constexpr size_t kMaxUsePlacements = 1'000'000;
 
 // Sum of polyline lengths, mm.
 double inkLength(const PlotLayer& layer);
