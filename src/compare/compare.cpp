@@ -22,10 +22,24 @@ struct Raster {
   double pixelsPerMm = 0;
 };
 
-Raster rasterFor(const PlotDrawing& page, const CompareParams& p) {
-  const double longer = std::max({page.width, page.height, 1.0});
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// The raster for `layers` densities of `page` (kMaxRasterSide, kMaxRasterWork).
+Raster rasterFor(const PlotDrawing& page, const CompareParams& p, size_t layers = 1) {
+  const double w = std::max(page.width, 1.0), h = std::max(page.height, 1.0);
+  const double side = std::min(p.pixelsPerMm, kMaxRasterSide / std::max(w, h));
+  const double work = std::sqrt(kMaxRasterWork / (double(std::max<size_t>(layers, 1)) * w * h));
+  if (work < side && work < kMinPixelsPerMm)
+    throw Error(Error::Kind::Input, "", std::to_string(layers) + " layers on a " + fmt("%.0f", w) + " x " +
+                                            fmt("%.0f", h) + " mm page: their densities need more than " +
+                                            fmt("%.0f", kMaxRasterWork) + " raster pixels even at " +
+                                            fmt("%g", kMinPixelsPerMm) + " px/mm");
   Raster r;
-  r.pixelsPerMm = std::min(p.pixelsPerMm, kMaxRasterSide / longer);
+  r.pixelsPerMm = std::min(side, work);
   r.cols = std::max(1, static_cast<int>(std::lround(std::max(page.width, 1.0) * r.pixelsPerMm)));
   r.rows = std::max(1, static_cast<int>(std::lround(std::max(page.height, 1.0) * r.pixelsPerMm)));
   return r;
@@ -81,12 +95,6 @@ const PlotLayer* find(const PlotDrawing& d, const std::string& name) {
 
 double relative(double a, double b) { return std::max(a, b) > 0 ? std::abs(a - b) / std::max(a, b) : 0.0; }
 
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 // Fills `beyond` with the first measure past its tolerance.
 void judge(LayerComparison& c, double t) {
   const double strokes = relative(double(c.strokesA), double(c.strokesB));
@@ -132,7 +140,7 @@ Comparison compareDrawings(const PlotDrawing& a, const PlotDrawing& b, const Com
   for (const PlotLayer& l : a.layers)
     if (find(b, l.name)) orderA.push_back(l.name);
   c.sameOrder = orderA == orderB;
-  const Raster r = rasterFor(a, p);
+  const Raster r = rasterFor(a, p, names.size());
   for (const std::string& name : names) {
     const PlotLayer *la = find(a, name), *lb = find(b, name);
     LayerComparison l;

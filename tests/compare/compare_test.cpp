@@ -75,6 +75,32 @@ TEST(Compare, AMovedStrokeIsBeyondInItsLayerOnly) {
   EXPECT_TRUE(compareDrawings(sample(), b, loose).within());
 }
 
+// `layers` copies of the sample's hatching on an A0 page, each its own layer.
+PlotDrawing manyLayers(size_t layers) {
+  PlotDrawing d;
+  d.width = 841, d.height = 1189;
+  for (size_t i = 0; i < layers; ++i) d.layers.push_back(hatching("pen " + std::to_string(i), 1.2, 20 + 0.7 * i));
+  return d;
+}
+
+TEST(Compare, ManyLayersOnALargePageAreComparedAtALowerResolution) {
+  // 20 layers of A0 at 3.4 px/mm: 20 x 12 Mpx of raster (about 50 s); at 1.6 px/mm a moved line is still seen.
+  PlotDrawing b = manyLayers(20);
+  for (Vec2& p : b.layers[7].strokes[5]) p.x() += 8;
+  const Comparison c = compareDrawings(manyLayers(20), b);
+  EXPECT_FALSE(c.within());
+  for (const LayerComparison& l : c.layers) EXPECT_EQ(l.beyond.empty(), l.name != "pen 7") << formatComparison(c, {});
+}
+
+TEST(Compare, LayersBeyondTheRasterWorkAtOnePixelPerMmAreRefused) {
+  try {
+    compareDrawings(manyLayers(200), manyLayers(200));
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("200 layers on a 841 x 1189 mm page"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Compare, AChangedSpacingIsBeyond) {
   const Comparison c = compareDrawings(sample(1.2), sample(1.3));
   EXPECT_FALSE(c.within());

@@ -20,6 +20,12 @@ struct CompareParams {
 };
 
 inline constexpr int kMaxRasterSide = 4096;
+// Each layer's density is measured on its own raster, so the time grows with layers x
+// pixels (about 2.5 s of CPU per layer of a 4096 px square): past kMaxRasterWork pixels
+// in all (three layers of the largest page) the resolution is lowered, the blur keeping
+// its width in mm, down to kMinPixelsPerMm; a comparison that needs more is refused.
+inline constexpr double kMaxRasterWork = 3.0 * kMaxRasterSide * kMaxRasterSide;
+inline constexpr double kMinPixelsPerMm = 1;
 
 struct LayerComparison {
   std::string name;               // "" for strokes outside every layer
