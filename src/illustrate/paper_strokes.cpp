@@ -4,6 +4,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 
 #include "hatch/geometry/triangle_index.h"
@@ -23,18 +25,80 @@ double drawingAreaPerParticle(const IllustrationContext& ctx, const Vec3& p, con
   return std::abs(du.x() * dv.y() - du.y() * dv.x()) * ctx.particles.spacing * ctx.particles.spacing;
 }
 
-// Whether particle i draws its segment of family j, and at what length: a segment
-// inks L w + pi w^2 / 4 (round caps), and segments of one family at evenly spread
-// particles along a smooth field hardly overlap, so each particle draws with
-// probability c A / ink to give the tone map's coverage c; where that exceeds 1 the
-// segment grows instead (up to kMaxGrowth x).
+// How many segments of one family particle i should draw to give the tone map's
+// coverage c. A segment inks a = L w + pi w^2 / 4 (round caps) and particle i has A of
+// the drawing. Up to one segment per particle the segments hardly overlap (the particles
+// are evenly spread and stratifiedChoice spreads the ones that draw), so c A / a of them;
+// beyond, the segments grow along the flow into their neighbours and the extra ink
+// overlaps as a Boolean model's does: ink density x more covers 1 - exp(-x) of what is
+// left, so reaching c from c1 = a / A takes ln((1 - c1) / (1 - c)) more (at c = 0.44 and
+// c1 = 0.2: 0.36 instead of 0.24; without it the midtones of large drawings stay light).
+// Below 1 it is the share of particles that draw; above, the segment grows (up to kMaxGrowth x).
 constexpr double kMaxGrowth = 3.0;
-double segmentScale(const IllustrationContext& ctx, size_t i, int family, double coverage, double area) {
+double wantedSegments(const IllustrationContext& ctx, double coverage, double area) {
   const double w = ctx.mm(ctx.params.penWidth);
-  const double ink = ctx.mm(ctx.params.segmentLength) * w + 0.25 * M_PI * w * w;
-  const double want = coverage * area / ink;
-  if (want >= 1.0) return std::min(want, kMaxGrowth);
-  return uniformOf(static_cast<std::uint64_t>(i) * 4 + static_cast<std::uint64_t>(family)) < want ? 1.0 : 0.0;
+  const double a = ctx.mm(ctx.params.segmentLength) * w + 0.25 * M_PI * w * w;
+  const double one = a / area;  // the coverage of one segment per particle
+  if (coverage <= one) return coverage / one;
+  return 1.0 + std::log((1.0 - std::min(one, 0.99)) / (1.0 - std::min(coverage, 0.99))) / one;
+}
+
+// The index of cell (x, y) along the Hilbert curve over a 2^16 x 2^16 grid (the classic
+// rotate-and-flip walk): consecutive indices are always neighbouring cells.
+std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y) {
+  std::uint64_t d = 0;
+  for (std::uint32_t s = 1u << 15; s > 0; s >>= 1) {
+    const std::uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += static_cast<std::uint64_t>(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) {
+        x = s - 1 - (x & (s - 1)) + (x & ~(s - 1));
+        y = s - 1 - (y & (s - 1)) + (y & ~(s - 1));
+      }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+struct Wanted {
+  Vec2 xy = Vec2::Zero();
+  double segments[3] = {0, 0, 0};  // wantedSegments per family, 0 where it is not drawn
+};
+
+// Which particles draw each family where fewer than one segment per particle is wanted:
+// error diffusion along a Hilbert curve through the particles' drawing positions
+// (Riemersma's dither): a particle draws when the wanted segments summed along the curve
+// reach the next half, so every run of consecutive particles, a compact patch of the
+// page, draws its wanted count within one segment. Independent random choices leave
+// clumps and gaps at the scale of a few particles, which read as noise in the tone.
+// Returns the segment scale per particle and family (0: not drawn).
+std::vector<std::array<double, 3>> stratifiedChoice(const IllustrationContext& ctx, const std::vector<Wanted>& want) {
+  std::vector<std::array<double, 3>> scale(want.size(), {0.0, 0.0, 0.0});
+  const double cell = std::max(ctx.camera.width, ctx.camera.height) / 65536.0;
+  std::vector<std::pair<std::uint64_t, size_t>> order;
+  for (size_t i = 0; i < want.size(); ++i) {
+    if (!(want[i].segments[0] > 0.0 || want[i].segments[1] > 0.0 || want[i].segments[2] > 0.0)) continue;
+    auto q = [&](double v) { return static_cast<std::uint32_t>(std::clamp(v / cell, 0.0, 65535.0)); };
+    order.emplace_back(hilbertIndex2(q(want[i].xy.x()), q(want[i].xy.y())), i);
+  }
+  std::sort(order.begin(), order.end());
+  for (int j = 0; j < 3; ++j) {
+    double carried = 0.5;  // the first particle draws when half a segment is wanted
+    for (const auto& [key, i] : order) {
+      const double w = want[i].segments[j];
+      if (w >= 1.0) {
+        scale[i][j] = std::min(w, kMaxGrowth);
+      } else if (w > 0.0) {
+        carried += w;
+        if (carried >= 1.0) {
+          scale[i][j] = 1.0;
+          carried -= 1.0;
+        }
+      }
+    }
+  }
+  return scale;
 }
 
 struct Segment {
@@ -77,7 +141,22 @@ void segmentPieces(const IllustrationContext& ctx, const Vec3& p, const Vec3& t,
     out.segments.push_back({std::vector<Vec2>(pts.begin() + b, pts.begin() + e), layer});
 }
 
-ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
+// The segments particle i wants of each tone-map family (none where it is hidden, has
+// no field or lies in the silhouette band, which always draws).
+Wanted wantedAt(const IllustrationContext& ctx, size_t i) {
+  Wanted w;
+  const Vec3& p = ctx.particles.position[i];
+  const FieldFrame f = ctx.field.fieldAtParticle(i);
+  const Tone tone = toneAt(p, f.normal, ctx.camera, ctx.params);
+  if (f.coherence <= 0.0 || tone.level == ToneLevel::Silhouette || !ctx.visibility.visible(p, tone.view)) return w;
+  w.xy = ctx.camera.toDrawing(p).head<2>();
+  const double area = drawingAreaPerParticle(ctx, p, f.normal);
+  for (int j = 1; j <= familiesAt(ctx.toneMap, tone.light); ++j)
+    w.segments[j - 1] = wantedSegments(ctx, ctx.coverage(tone.light, j), area);
+  return w;
+}
+
+ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i, const std::array<double, 3>& scale) {
   ParticleStrokes r;
   const Vec3& p = ctx.particles.position[i];
   const FieldFrame f = ctx.field.fieldAtParticle(i);
@@ -94,13 +173,10 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
     return r;
   }
   // The tone map's families: direction, cross, their diagonal, each thinned to its coverage.
-  const double area = drawingAreaPerParticle(ctx, p, f.normal);
   const Vec3 diagonal = (f.direction + f.crossRaw).normalized();
   const Vec3* dirs[3] = {&f.direction, &f.crossRaw, &diagonal};
-  for (int j = 1; j <= familiesAt(ctx.toneMap, tone.light); ++j) {
-    const double scale = segmentScale(ctx, i, j, ctx.coverage(tone.light, j), area);
-    if (scale > 0.0) segmentPieces(ctx, p, *dirs[j - 1], f.normal, tone.view, j == 1 ? 0 : 1, scale, r);
-  }
+  for (int j = 1; j <= 3; ++j)
+    if (scale[j - 1] > 0.0) segmentPieces(ctx, p, *dirs[j - 1], f.normal, tone.view, j == 1 ? 0 : 1, scale[j - 1], r);
   return r;
 }
 
@@ -108,9 +184,16 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i) {
 
 void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out) {
   const long n = static_cast<long>(ctx.particles.size());
+  std::vector<Wanted> want(static_cast<size_t>(n));
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < n; ++i) want[static_cast<size_t>(i)] = wantedAt(ctx, static_cast<size_t>(i));
+  const std::vector<std::array<double, 3>> scale = stratifiedChoice(ctx, want);  // sequential: thread-independent
   std::vector<ParticleStrokes> per(static_cast<size_t>(n));
 #pragma omp parallel for schedule(dynamic, 256)
-  for (long i = 0; i < n; ++i) per[static_cast<size_t>(i)] = particleStrokes(ctx, static_cast<size_t>(i));
+  for (long i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    per[k] = particleStrokes(ctx, k, scale[k]);
+  }
   // Gather in particle order (deterministic).
   long levels[kToneLevels] = {0, 0, 0, 0};
   long hidden = 0, undefined = 0, cut = 0;

@@ -11,6 +11,7 @@
 #include "hatch/core/error.h"
 #include "hatch/illustrate/illustrate.h"
 #include "hatch/illustrate/tone_map.h"
+#include "hatch/view/shading.h"
 #include "mesh_suite.h"
 #include "scene.h"
 
@@ -148,6 +149,52 @@ std::vector<double> blur(const std::vector<double>& img, int cols, int rows, dou
   pass(img, tmp, true);
   pass(tmp, out, false);
   return out;
+}
+
+// A map that asks one tone of one family everywhere.
+ToneMap uniformMap(double tone) {
+  ToneMap m;
+  m.name = "uniform";
+  m.blend = ToneBlend::Steps;
+  m.darkest = tone;
+  m.levels = {{"all", 1.0, tone, 1}};
+  return m;
+}
+
+// The paper style at a uniform tone on a page-filling sphere with 100,000 particles (a
+// few particles per mm^2, as on a model that fills a fifth of the page), where the surface
+// faces the eye (Lambert darkness < 0.2, little foreshortening): the ink's mean is the
+// map's tone, and blurred 1 mm (the referee's tone scale) it is even, because the
+// particles that draw are spread by the stratified choice. Measured relative deviations
+// at tones 0.1, 0.15, 0.2: 0.36, 0.25, 0.21 (independent random choices: 0.55, 0.39, 0.28).
+TEST(ToneMap, PaperLevelInkIsTheToneAndEven) {
+  const test::Scene scene = test::makeScene(test::icosphere(5), CameraParams{}, 100000);
+  const ToneImage lambert = computeLambertTone(scene.soup, scene.camera, *scene.depth, Vec3::Zero());
+  for (const auto [tone, most] : {std::pair{0.1, 0.45}, {0.15, 0.32}, {0.2, 0.25}}) {
+    IllustrationParams p = test::defaultParams(StrokeStyle::Paper);
+    p.toneMap = uniformMap(tone);
+    const Illustration ill = test::illustrateScene(scene, p);
+    const test::InkImage ink = test::inkImage(ill, scene.camera, 1.0);
+    const std::vector<double> local = blur(ink.ink, ink.cols, ink.rows, 1.0 * kUnitsPerMm);
+    double sum = 0.0, sumLocal = 0.0, sumLocal2 = 0.0;
+    long n = 0;
+    for (int y = 0; y < ink.rows; ++y)
+      for (int x = 0; x < ink.cols; ++x) {
+        const double d = lambert.atDrawing(x + 0.5, y + 0.5);
+        if (d < 0.0 || d > 0.2) continue;
+        const size_t i = static_cast<size_t>(y) * ink.cols + x;
+        sum += ink.ink[i];
+        sumLocal += local[i];
+        sumLocal2 += local[i] * local[i];
+        ++n;
+      }
+    ASSERT_GT(n, 20000);
+    const double mean = sum / n, localMean = sumLocal / n;
+    const double deviation = std::sqrt(std::max(0.0, sumLocal2 / n - localMean * localMean)) / localMean;
+    std::printf("[ paper level ] tone %.2f ink %.3f, 1 mm blur relative deviation %.3f\n", tone, mean, deviation);
+    EXPECT_NEAR(mean, tone, 0.15 * tone) << tone;
+    EXPECT_LT(deviation, most) << tone;
+  }
 }
 
 // The ink seen from afar (blurred 2 mm, as ../shared/referee's match) against the
