@@ -33,11 +33,12 @@ Raster rasterFor(const PlotDrawing& page, const CompareParams& p, size_t layers 
   const double w = std::max(page.width, 1.0), h = std::max(page.height, 1.0);
   const double side = std::min(p.pixelsPerMm, kMaxRasterSide / std::max(w, h));
   const double work = std::sqrt(kMaxRasterWork / (double(std::max<size_t>(layers, 1)) * w * h));
-  if (work < side && work < kMinPixelsPerMm)
-    throw Error(Error::Kind::Input, "", std::to_string(layers) + " layers on a " + fmt("%.0f", w) + " x " +
-                                            fmt("%.0f", h) + " mm page: their densities need more than " +
-                                            fmt("%.0f", kMaxRasterWork) + " raster pixels even at " +
-                                            fmt("%g", kMinPixelsPerMm) + " px/mm");
+  if (work < side && work < kMinPixelsPerMm) {
+    const std::string job = std::to_string(layers) + (layers == 1 ? " layer" : " layers") + " on a " + fmt("%g", w) +
+                            " x " + fmt("%g", h) + " mm page";
+    throw Error(Error::Kind::Input, "", job + ": the densities need more than " + fmt("%.0f", kMaxRasterWork) +
+                                            " raster pixels even at " + fmt("%g", kMinPixelsPerMm) + " px/mm");
+  }
   Raster r;
   r.pixelsPerMm = std::min(side, work);
   r.cols = std::max(1, static_cast<int>(std::lround(std::max(page.width, 1.0) * r.pixelsPerMm)));
