@@ -26,7 +26,7 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-STAGES = ["load", "index", "view", "seed", "field", "illustrate", "paths"]
+STAGES = ["load", "index", "seed", "topology", "view", "field", "illustrate", "paths"]
 
 
 def ladder(data, gen):

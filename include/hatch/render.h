@@ -8,6 +8,7 @@
 // The library never prints or exits; it throws hatch::Error and logs through Logger.
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,9 +74,10 @@ struct PreparedModel {
   Json seconds = Json::object();  // wall seconds of "load", "index", "seed"
   Json cpuSeconds = Json::object();  // the same stages' process CPU seconds (all threads)
   std::uint64_t contentHash = 0;  // fnv1a64 of the model file's bytes (provenance)
+  std::shared_ptr<const OutlineTopology> topology;  // the outline's view-independent part ("topology" stage)
 };
 
-// Loads `modelPath`, indexes it and seeds particles with params.seed (params.camera,
+// Loads `modelPath`, indexes it, builds the outline's topology and seeds particles with params.seed (params.camera,
 // page and illustration are not read). Throws Error on bad input or parameters.
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log = nullptr);
 

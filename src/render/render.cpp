@@ -270,8 +270,13 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
   ParticleSet particles = seedParticles(soup, surface, params.seed);
   stats["particles"] = particles.size();
   timer.lap("seed");
-  return PreparedModel{modelPath,          std::move(soup),  std::move(surface),
-                       std::move(particles), std::move(stats), timer.seconds(), timer.cpuSeconds(), loaded.contentHash};
+
+  // What the outline needs of the mesh in every view (weld, edges, vertex normals)
+  auto topology = std::make_shared<const OutlineTopology>(soup);
+  timer.lap("topology");
+  return PreparedModel{modelPath,        std::move(soup),  std::move(surface),  std::move(particles),
+                       std::move(stats), timer.seconds(),  timer.cpuSeconds(), loaded.contentHash,
+                       std::move(topology)};
 }
 
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
@@ -288,7 +293,8 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   DepthBuffer depth(model.soup, camera, depthPixelsPerUnit(params.page));
   OutlineParams op = params.outline;
   op.width = params.illustration.penWidth * unitsPerMm(params.page);
-  Layer outline = drawOutline(model.soup, camera, depth, op);
+  Layer outline = model.topology ? drawOutline(*model.topology, camera, depth, op)
+                                 : drawOutline(model.soup, camera, depth, op);
   const std::string modelName = std::filesystem::path(model.path).filename().string();
   Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline),
               provenance(modelName, model.contentHash, params)};

@@ -281,36 +281,70 @@ std::vector<Stroke> chainPieces(const std::vector<Piece>& pieces, const OnModel&
   return strokes;
 }
 
-}  // namespace
-
-Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
-                  const OutlineParams& params) {
+void validateOutlineParams(const OutlineParams& params) {
   if (!(params.sampleStep > 0) || !std::isfinite(params.sampleStep))
     throw Error(Error::Kind::Usage, "", "outline sample step must be positive");
   if (params.depthTolerance && !(*params.depthTolerance > 0))
     throw Error(Error::Kind::Usage, "", "outline depth tolerance must be positive");
   if (!(params.creaseAngleDeg >= 0 && params.creaseAngleDeg <= 180))
     throw Error(Error::Kind::Usage, "", "the crease angle must lie in [0, 180] degrees");
-  Layer layer = makeLayer(LayerRole::Outline, params.width);
-  if (soup.triangles.empty()) return layer;
+}
 
-  // Weld, map edges, pick boundary / non-manifold / contour / crease edges
-  const double diag = computeBounds(soup).diagonal();
-  const WeldedMesh welded = weldForTopology(soup);
-  const TriangleSoup& m = welded.mesh;
-  const EdgeMap map = detail::buildEdgeMap(m, detail::usableTriangles(m));
-  const detail::SmoothParts smooth = detail::smoothParts(m, map);
+}  // namespace
+
+struct OutlineTopology::Impl {
+  explicit Impl(const TriangleSoup& soup)
+      : empty(soup.triangles.empty()),
+        diag(empty ? 0.0 : computeBounds(soup).diagonal()),
+        welded(empty ? WeldedMesh{} : weldForTopology(soup)),
+        map(detail::buildEdgeMap(welded.mesh, detail::usableTriangles(welded.mesh))),
+        smooth(detail::smoothParts(welded.mesh, map)),
+        normals(detail::contourNormals(welded.mesh, map, smooth)),
+        rings(welded.mesh, map) {}
+  bool empty;
+  double diag;
+  WeldedMesh welded;
+  EdgeMap map;
+  detail::SmoothParts smooth;
+  detail::ContourNormals normals;
+  detail::TriangleRings rings;  // refers to welded.mesh (Impl does not move)
+};
+
+OutlineTopology::OutlineTopology(const TriangleSoup& soup) : impl_(std::make_unique<Impl>(soup)) {}
+OutlineTopology::~OutlineTopology() = default;
+OutlineTopology::OutlineTopology(OutlineTopology&&) noexcept = default;
+OutlineTopology& OutlineTopology::operator=(OutlineTopology&&) noexcept = default;
+
+Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                  const OutlineParams& params) {
+  validateOutlineParams(params);
+  if (soup.triangles.empty()) return makeLayer(LayerRole::Outline, params.width);
+  return drawOutline(OutlineTopology(soup), camera, depth, params);
+}
+
+Layer drawOutline(const OutlineTopology& topology, const Camera& camera, const DepthBuffer& depth,
+                  const OutlineParams& params) {
+  validateOutlineParams(params);
+  Layer layer = makeLayer(LayerRole::Outline, params.width);
+  const OutlineTopology::Impl& top = topology.impl();
+  if (top.empty) return layer;
+
+  // Pick boundary / non-manifold / contour / crease edges of the welded mesh
+  const double diag = top.diag;
+  const TriangleSoup& m = top.welded.mesh;
+  const EdgeMap& map = top.map;
+  const detail::SmoothParts& smooth = top.smooth;
   const std::vector<char> pick = pickEdges(m, map, smooth, camera, params);
   std::vector<int> picked;
   for (size_t k = 0; k < pick.size(); ++k)
     if (pick[k]) picked.push_back(static_cast<int>(k));
   std::vector<detail::ContourSegment> contour;
-  if (params.smoothContours) contour = detail::smoothContour(m, map, smooth, camera);
+  if (params.smoothContours) contour = detail::smoothContour(m, top.normals, smooth, camera);
 
   // Visible pieces of the picked edges and contour segments (each writes its own slot)
   const double tol = params.depthTolerance ? *params.depthTolerance : 1e-3 * diag;
   const Sampler sampler{m, map, camera, depth, tol, 0.02 * diag, params.sampleStep};
-  const detail::TriangleRings rings(m, map);
+  const detail::TriangleRings& rings = top.rings;
   const int ne = static_cast<int>(picked.size()), nc = static_cast<int>(contour.size());
   const int nv = static_cast<int>(m.positions.size());
   std::vector<std::vector<Piece>> perItem(static_cast<size_t>(ne) + nc);

@@ -203,10 +203,17 @@ SmoothParts smoothParts(const TriangleSoup& mesh, const EdgeMap& map) {
   return out;
 }
 
-std::vector<ContourSegment> smoothContour(const TriangleSoup& m, const EdgeMap& map, const SmoothParts& parts,
-                                          const Camera& cam) {
-  const std::vector<int> edgeOf = triangleEdges(m, map);
-  const std::vector<Vec3> normal = cornerNormals(m, map, parts, edgeOf);
+ContourNormals contourNormals(const TriangleSoup& m, const EdgeMap& map, const SmoothParts& parts) {
+  ContourNormals out;
+  out.edgeOf = triangleEdges(m, map);
+  out.normal = cornerNormals(m, map, parts, out.edgeOf);
+  return out;
+}
+
+std::vector<ContourSegment> smoothContour(const TriangleSoup& m, const ContourNormals& normals,
+                                          const SmoothParts& parts, const Camera& cam) {
+  const std::vector<int>& edgeOf = normals.edgeOf;
+  const std::vector<Vec3>& normal = normals.normal;
   // Each thread takes a contiguous range of triangles (static schedule) and the ranges are
   // joined in thread order: triangle order for any thread count.
   const int nt = static_cast<int>(m.triangles.size());

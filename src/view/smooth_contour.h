@@ -51,9 +51,18 @@ struct SmoothParts {
 // smooth. Deterministic.
 SmoothParts smoothParts(const TriangleSoup& mesh, const EdgeMap& map);
 
+// What the contour needs of the mesh whatever the view: each triangle corner's edge
+// (f[k] -> f[k+1], an index into map.edges, -1 on unusable triangles) and its
+// smoothing group's unit normal.
+struct ContourNormals {
+  std::vector<int> edgeOf;
+  std::vector<Vec3> normal;
+};
+ContourNormals contourNormals(const TriangleSoup& mesh, const EdgeMap& map, const SmoothParts& parts);
+
 // The contour segments of every usable triangle, in triangle order. Deterministic.
-std::vector<ContourSegment> smoothContour(const TriangleSoup& mesh, const EdgeMap& map, const SmoothParts& parts,
-                                          const Camera& camera);
+std::vector<ContourSegment> smoothContour(const TriangleSoup& mesh, const ContourNormals& normals,
+                                          const SmoothParts& parts, const Camera& camera);
 
 // Triangle -> the sorted triangles sharing a vertex with it or with one of those (its two
 // rings): the surface that lies in front of a contour near itself at grazing angles.

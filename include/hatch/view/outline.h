@@ -36,6 +36,7 @@
 // Output: drawing coordinates; empty soup -> empty layer. Deterministic for any
 // thread count.
 
+#include <memory>
 #include <optional>
 
 #include "hatch/draw/drawing.h"
@@ -56,12 +57,32 @@ struct OutlineParams {
                                // (README, "Creases")
 };
 
+// The steps above that do not depend on the view (weld, edge map, smooth parts, vertex
+// normals, triangle rings), done once per model and shared by its views (render.h's
+// PreparedModel). Keeps a welded copy of the soup. Read-only once built: views may use
+// it from several threads.
+class OutlineTopology {
+ public:
+  explicit OutlineTopology(const TriangleSoup& soup);
+  ~OutlineTopology();
+  OutlineTopology(OutlineTopology&&) noexcept;
+  OutlineTopology& operator=(OutlineTopology&&) noexcept;
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 // The smooth contour and the contour edges of the welded mesh, plus boundary edges
 // (and non-manifold edges), clipped to their visible parts.
 // `depth` must have been built from the same soup and camera (triangle indices are
 // the soup's). Throws Error(Usage) on a non-positive sampleStep or depthTolerance, or a crease
 // angle outside [0, 180].
 Layer drawOutline(const TriangleSoup& soup, const Camera& camera, const DepthBuffer& depth,
+                  const OutlineParams& params);
+// The same from the soup's topology, built once (`depth` from the same soup).
+Layer drawOutline(const OutlineTopology& topology, const Camera& camera, const DepthBuffer& depth,
                   const OutlineParams& params);
 
 }  // namespace hatch
