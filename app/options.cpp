@@ -142,6 +142,8 @@ void defineIllustrationOptions(CLI::App& app, CliOptions& o) {
       ->capture_default_str();
   app.add_option("--light", o.light,
                  "Light direction X,Y,Z toward the scene, model coordinates (default: along the view)");
+  app.add_flag("--shadows", i.shadows,
+               "Cast shadows from --light: what the light does not reach is cross-hatched at the darkest tone");
   app.add_option("--theta1", i.theta1,
                  "Tone threshold on the cosine d = -<view, n> in [-1, 1]: above it a highlight (no ink)")
       ->capture_default_str();

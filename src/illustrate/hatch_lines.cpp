@@ -127,7 +127,7 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   s.xy = ctx_.camera.toDrawing(sp.position).head<2>();
   const FieldNeighbours near = ctx_.field.neighbours(sp.position);
   const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle, near);
-  s.tone = toneAt(sp.position, n, ctx_.camera, ctx_.params);
+  s.tone = ctx_.tone(sp.position, n);
   s.dsep = dsepAt(pass, s.tone);
   if (s.dsep <= 0.0) return s;
   if (pass.follow == Follow::Contour) {

@@ -5,6 +5,7 @@
 
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
+#include "hatch/illustrate/cast_shadow.h"
 #include "hatch/illustrate/cross_field.h"
 #include "hatch_lines.h"
 #include "paper_strokes.h"
@@ -22,6 +23,8 @@ void validateIllustrationParams(const IllustrationParams& p) {
   if (!(p.theta2 > 0 && p.theta1 <= 1)) usageError("the tone thresholds must lie in (0, 1]");
   if (!(p.silhouetteBand >= 0.0 && p.silhouetteBand < 1.0)) usageError("the silhouette band must lie in [0, 1)");
   if (p.light && !(p.light->norm() > 0.0 && p.light->allFinite())) usageError("the light direction must be non-zero");
+  if (p.shadows && !p.light)
+    usageError("--shadows needs --light X,Y,Z: a light along the view reaches every point the eye sees");
   positive(p.unitsPerMm, "units per mm");
   positive(p.penWidth, "the pen width");
   positive(p.silhouetteWidth, "the silhouette width");
@@ -52,7 +55,7 @@ Json particleLevels(const detail::IllustrationContext& ctx) {
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < n; ++i) {
     const Vec3& p = ctx.particles.position[static_cast<size_t>(i)];
-    const Tone t = toneAt(p, ctx.field.particleNormal(static_cast<size_t>(i)), ctx.camera, ctx.params);
+    const Tone t = ctx.tone(p, ctx.field.particleNormal(static_cast<size_t>(i)));
     if (ctx.visibility.visible(p, t.view)) level[static_cast<size_t>(i)] = static_cast<int>(t.level);
   }
   long counts[kToneLevels + 1] = {0, 0, 0, 0, 0};
@@ -76,7 +79,7 @@ TargetTone targetToneImage(const detail::IllustrationContext& ctx, int cols) {
     for (int x = 0; x < img.cols; ++x) {
       const SurfacePoint sp = ctx.visibility.surfaceAt((x + 0.5) * perPixel, (y + 0.5) * perPixel);
       if (sp.triangle < 0) continue;
-      const Tone t = toneAt(sp.position, ctx.field.normalAt(sp.position, sp.triangle), ctx.camera, ctx.params);
+      const Tone t = ctx.tone(sp.position, ctx.field.normalAt(sp.position, sp.triangle));
       img.tone[static_cast<size_t>(y) * img.cols + x] = static_cast<float>(targetTone(ctx.toneMap, t.light));
     }
   return img;
@@ -86,6 +89,15 @@ TargetTone targetToneImage(const detail::IllustrationContext& ctx, int cols) {
 
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
                         const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params) {
+  validateIllustrationParams(params);
+  if (!params.shadows) return illustrate(soup, surface, particles, camera, depth, params, nullptr);
+  const CastShadow shadows(soup, *params.light);
+  return illustrate(soup, surface, particles, camera, depth, params, &shadows);
+}
+
+Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
+                        const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params,
+                        const CastShadow* shadows) {
   validateIllustrationParams(params);
   Illustration out;
   out.hatch = makeLayer(LayerRole::Hatch, params.penWidth * params.unitsPerMm);
@@ -104,8 +116,8 @@ Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, 
   const StrokeVisibility visibility(soup, camera, depth);
   const ToneMap toneMap = toneMapFor(params);
   const FamilyCoverage coverage(toneMap);
-  const detail::IllustrationContext ctx{soup,   surface,    particles, camera,  depth,
-                                        params, field, visibility, toneMap, coverage};
+  const detail::IllustrationContext ctx{soup,   surface,    particles, camera,  depth,   params,
+                                        field,  visibility, toneMap,   coverage, params.shadows ? shadows : nullptr};
   out.stats["normals"] = field.usesSphNormals() ? "sph" : "triangle";
   out.stats["depth_tolerance"] = visibility.baseTolerance();
 

@@ -160,7 +160,7 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i, const 
   ParticleStrokes r;
   const Vec3& p = ctx.particles.position[i];
   const FieldFrame f = ctx.field.fieldAtParticle(i);
-  const Tone tone = toneAt(p, f.normal, ctx.camera, ctx.params);
+  const Tone tone = ctx.tone(p, f.normal);
   if (!ctx.visibility.visible(p, tone.view)) return r;
   r.level = static_cast<int>(tone.level);
   if (f.coherence <= 0.0) {

@@ -4,7 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hatch/illustrate/cast_shadow.h"
+
 namespace hatch::detail {
+
+Tone IllustrationContext::tone(const Vec3& p, const Vec3& normal) const {
+  const Tone t = toneAt(p, normal, camera, params);
+  return shadows ? withCastShadow(t, p, *shadows, params) : t;
+}
 
 std::vector<Vec2> offsetPolyline(const std::vector<Vec2>& points, double offset) {
   const size_t n = points.size();

@@ -11,6 +11,11 @@
 #include "hatch/illustrate/cross_field.h"
 #include "hatch/illustrate/illustrate.h"
 #include "hatch/illustrate/stroke_visibility.h"
+#include "hatch/illustrate/tone.h"
+
+namespace hatch {
+class CastShadow;
+}  // namespace hatch
 
 namespace hatch::detail {
 
@@ -25,7 +30,10 @@ struct IllustrationContext {
   const StrokeVisibility& visibility;
   const ToneMap& toneMap;             // what each tone level draws (tone_map.h)
   const FamilyCoverage& coverage;     // the coverage toneMap asks of each family
+  const CastShadow* shadows = nullptr;  // the cast shadows (cast_shadow.h); none: every point lit
   double mm(double lengthMm) const { return lengthMm * params.unitsPerMm; }  // paper mm -> drawing units
+  // toneAt (tone.h) at model point p, with the cast shadow when there is one.
+  Tone tone(const Vec3& p, const Vec3& normal) const;
 };
 
 // Fixed pseudo-random number in [0, 1) for `key` (splitmix64 of key + the golden

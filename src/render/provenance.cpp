@@ -91,6 +91,7 @@ void addIllustration(Tokens& t, const IllustrationParams& i) {
   t.add("theta2", i.theta2);
   t.add("silhouetteBand", i.silhouetteBand);
   t.add("light", i.light);
+  if (i.shadows) t.add("shadows", i.shadows);
   t.add("normals", std::string(i.normals == NormalSource::Sph ? "sph" : "triangle"));
   t.add("style", std::string(i.style == StrokeStyle::Paper ? "paper" : "lines"));
   t.add("unitsPerMm", i.unitsPerMm);

@@ -12,8 +12,10 @@
 #include <ctime>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "hatch/core/error.h"
+#include "hatch/illustrate/cast_shadow.h"
 #include "hatch/illustrate/parts.h"
 #include "hatch/mesh/load.h"
 #include "hatch/mesh/weld.h"
@@ -101,6 +103,7 @@ struct Scene {
   const TriangleIndex& surface;
   Layer outline;
   std::string provenance;  // the drawing's description: model name and hash, params
+  std::unique_ptr<CastShadow> shadows;  // --shadows: what the light reaches
 };
 
 Json pathJson(const PathStats& s) {
@@ -185,7 +188,8 @@ void planPlot(const RenderParams& p, Drawing& drawing, Json& stats) {
 }
 
 Illustration illustrateScene(const RenderParams& p, const Scene& scene, const ParticleSet& particles) {
-  return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, illustrationParams(p));
+  return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, illustrationParams(p),
+                    scene.shadows.get());
 }
 
 // The direction field: the SPH flow (paper section 3.1) or one of the baselines.
@@ -297,8 +301,14 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
                                  : drawOutline(model.soup, camera, depth, op);
   const std::string modelName = std::filesystem::path(model.path).filename().string();
   Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline),
-              provenance(modelName, model.contentHash, params)};
+              provenance(modelName, model.contentHash, params), nullptr};
   timer.lap("view");
+
+  // Cast shadows: the light's shadow map
+  if (params.illustration.shadows) {
+    scene.shadows = std::make_unique<CastShadow>(model.soup, *params.illustration.light);
+    timer.lap("shadows");
+  }
 
   // Run SPH (or a baseline field) on a copy of the seeded particles
   ParticleSet particles = computeField(params, scene, model.particles, stats, log, onFrame);

@@ -1,4 +1,4 @@
-hatch_test(cli_test SOURCES cli_test.cpp plotter_cli_test.cpp pens_cli_test.cpp LIBS hatch_core hatch_plot PkgConfig::CAIRO)
+hatch_test(cli_test SOURCES cli_test.cpp plotter_cli_test.cpp pens_cli_test.cpp shadows_cli_test.cpp LIBS hatch_core hatch_plot PkgConfig::CAIRO)
 add_dependencies(cli_test hatch)
 hatch_test(batch_test SOURCES batch_test.cpp LIBS hatch_core)
 add_dependencies(batch_test hatch)

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "cli_run.h"
+#include "png_pixels.h"
 #include "hatch/plot/split_ink.h"
 #include "mesh_suite.h"
 #include "svg_layers.h"
@@ -22,6 +23,8 @@ namespace fs = std::filesystem;
 using test::CliRun;
 using test::hatch;
 using test::Polyline;
+using test::readPng;
+using test::Rgb;
 using test::slurp;
 using test::SvgLayer;
 using test::svgLayers;
@@ -175,28 +178,6 @@ TEST(CliPens, InkBudgetsSplitEachPartsPensUnderTheirNumbers) {
         << layers[i].label;
     EXPECT_LE(layers[i].ink(), 1000.0 + 0.01 * layers[i].strokes.size());
   }
-}
-
-struct Rgb {
-  int r, g, b;
-};
-
-// Pixels of a PNG file.
-std::vector<std::vector<Rgb>> readPng(const std::string& path) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
-  cairo_surface_flush(s);
-  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s);
-  const int stride = cairo_image_surface_get_stride(s);
-  std::vector<std::vector<Rgb>> rows(static_cast<size_t>(h), std::vector<Rgb>(static_cast<size_t>(w)));
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      std::uint32_t px;
-      std::memcpy(&px, cairo_image_surface_get_data(s) + y * stride + 4 * x, 4);
-      rows[y][x] = {int((px >> 16) & 255), int((px >> 8) & 255), int(px & 255)};
-    }
-  cairo_surface_destroy(s);
-  return rows;
 }
 
 // The PNG preview inks each part's pens in the material's Kd colour: (0.8, 0.1, 0.1) on

@@ -1,6 +1,7 @@
 #include "mesh_suite.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -158,6 +159,26 @@ std::string dataPath(const std::string& file) {
 std::string sharedDataPath(const std::string& file) {
   fs::path p = fs::path(HATCH_SHARED_DATA_DIR) / file;
   return fs::exists(p) ? p.string() : std::string();
+}
+
+TriangleSoup sphereOverPlane() {
+  TriangleSoup plane = flatPatch(24);
+  for (Vec3& p : plane.positions) p *= 3.0;
+  return merge(icosphere(3, 1.0, Vec3(0, 0, 1.6)), plane);
+}
+
+std::string objText(const TriangleSoup& soup) {
+  std::string text;
+  char line[96];
+  for (const Vec3& p : soup.positions) {
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", p.x(), p.y(), p.z());
+    text += line;
+  }
+  for (const Tri& f : soup.triangles) {
+    std::snprintf(line, sizeof line, "f %d %d %d\n", f[0] + 1, f[1] + 1, f[2] + 1);
+    text += line;
+  }
+  return text;
 }
 
 std::vector<NamedMesh> meshSuite() {

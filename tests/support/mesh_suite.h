@@ -28,6 +28,12 @@ TriangleSoup nonManifold();
 TriangleSoup twoSpheres();
 // Concatenation of two soups.
 TriangleSoup merge(const TriangleSoup& a, const TriangleSoup& b);
+// The cast-shadow scene: a sphere (icosphere level 3, radius 1) centred 1.6 above the
+// square [-3, 3]^2 of the z = 0 plane (flatPatch(24) scaled by 3, normal +z). Lit from
+// above (light along -z), its shadow is the disc x^2 + y^2 < 1 of the plane.
+TriangleSoup sphereOverPlane();
+// The soup as OBJ text (v and f lines), for tests that run the binary on a generated scene.
+std::string objText(const TriangleSoup& soup);
 
 struct NamedMesh {
   std::string name;

@@ -16,6 +16,7 @@
 namespace hatch {
 
 class TriangleIndex;
+class CastShadow;
 
 enum class StrokeStyle { Paper, Lines };
 enum class NormalSource { Triangle, Sph };
@@ -26,6 +27,7 @@ struct IllustrationParams {
   double theta2 = 0.45;           // theta2 <= d < theta1: midtone (direction field)
   double silhouetteBand = 0.12;   // 0 < d < band: silhouette (paper: both fields, thick; lines: thick contour lines)
   std::optional<Vec3> light;      // light direction (model coords, toward the scene); none: along the view
+  bool shadows = false;           // cast shadows from `light` (cast_shadow.h); needs a light
   NormalSource normals = NormalSource::Triangle;  // b = v_tan x n: n_T or eq. (7); tone always uses n_T.
                                   // Only the paper style can show it: a curve traced on the surface
                                   // follows b projected to the tangent plane, which is +-v_tan x n_T
@@ -69,7 +71,8 @@ struct Illustration {
 };
 
 // Throws Error(Usage) unless 0 < theta2 < theta1 <= 1, 0 <= silhouetteBand < 1, the light
-// (if set) is non-zero, every length is positive (minLength >= 0) and silhouettePasses
+// (if set) is non-zero, shadows come with a light (along the view the light reaches
+// every point the eye sees, so nothing could be shadowed), every length is positive (minLength >= 0) and silhouettePasses
 // >= 1. render() calls it before any work, illustrate() again.
 void validateIllustrationParams(const IllustrationParams& params);
 
@@ -82,5 +85,11 @@ void validateIllustrationParams(const IllustrationParams& params);
 // params (validateIllustrationParams). Bit-identical output for any OpenMP thread count.
 Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
                         const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params);
+// The same with the cast shadows of params.shadows read from `shadows` (made from the
+// same soup and params.light; render() builds it as a stage of its own). Without it
+// (nullptr) and with params.shadows, illustrate() builds one.
+Illustration illustrate(const TriangleSoup& soup, const TriangleIndex& surface, const ParticleSet& particles,
+                        const Camera& camera, const DepthBuffer& depth, const IllustrationParams& params,
+                        const CastShadow* shadows);
 
 }  // namespace hatch
