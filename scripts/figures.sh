@@ -43,6 +43,12 @@ render fig6b-midtones "$root/data/sphere.obj" --view 0,0 --light -1,-1,-2 --laye
 render fig6c-shadows "$root/data/sphere.obj" --view 0,0 --light -1,-1,-2 --layers outline,hatch,cross
 render fig6d-silhouettes "$root/data/sphere.obj" --view 0,0 --light -1,-1,-2
 
+# Cast shadows: the sphere over a plane (scripts/shadow_scene.py) lit from above, without and with --shadows
+scene="$(mktemp -d)/sphere-over-plane.obj"
+python3 "$root/scripts/shadow_scene.py" "$scene"
+render shadows-before "$scene" --up z --view 15,35 --light 0.6,-0.5,-1
+render shadows-after "$scene" --up z --view 15,35 --light 0.6,-0.5,-1 --shadows
+
 # Figure 7: evolution of the bitorus with the solver steps
 "$hatch" "$root/data/bitorus.off" -o "$fig/fig7-bitorus.svg" --steps 40 --frames 10 --style paper
 for f in "$fig"/fig7-bitorus*.svg; do rsvg-convert -b white -o "${f%.svg}.png" "$f"; echo "figures: ${f%.svg}.png"; done
