@@ -147,7 +147,7 @@ Wanted wantedAt(const IllustrationContext& ctx, size_t i) {
   Wanted w;
   const Vec3& p = ctx.particles.position[i];
   const FieldFrame f = ctx.field.fieldAtParticle(i);
-  const Tone tone = toneAt(p, f.normal, ctx.camera, ctx.params);
+  const Tone tone = ctx.tone(p, f.normal);
   if (f.coherence <= 0.0 || tone.level == ToneLevel::Silhouette || !ctx.visibility.visible(p, tone.view)) return w;
   w.xy = ctx.camera.toDrawing(p).head<2>();
   const double area = drawingAreaPerParticle(ctx, p, f.normal);
