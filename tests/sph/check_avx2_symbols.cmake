@@ -21,6 +21,10 @@ if(NOT rc EQUAL 0)
 endif()
 string(STRIP "${out}" out)
 string(REPLACE "\n" ";" lines "${out}")
+# A sanitized build (HATCH_SANITIZE) adds ASan's own registration symbols (__odr_asan.NAME, ...):
+# data for its runtime, not code the linker could share, so they are not counted.
+list(FILTER lines EXCLUDE REGEX " __(odr_asan|asan|ubsan|sancov)")
+list(JOIN lines "\n" out)
 list(LENGTH lines count)
 string(LENGTH "${COPY}" length)
 if(NOT count EQUAL 1 OR NOT out MATCHES " D _ZN5hatch6detail5pairs${length}${COPY}5loopsE$")
