@@ -118,6 +118,21 @@ FieldFrame CrossField::fieldAtParticle(size_t i) const {
   return f;
 }
 
+bool CrossField::smoothsNormals() const { return impl_->smooth; }
+size_t CrossField::neighbourCount() const {
+  return std::min<size_t>(static_cast<size_t>(impl_->neighbours) + 1, impl_->cloud.points.size());
+}
+Vec3 CrossField::particlePosition(size_t i) const { return impl_->points[i]; }
+
+void CrossField::particlesWithin(const Vec3& p, double radius, std::vector<std::pair<size_t, double>>& out) const {
+  out.clear();
+  if (impl_->cloud.points.empty()) return;
+  const double q[3] = {p.x(), p.y(), p.z()};
+  nanoflann::SearchParams params;
+  params.sorted = false;
+  impl_->tree->radiusSearch(q, radius * radius, out, params);
+}
+
 FieldNeighbours CrossField::neighbours(const Vec3& p) const {
   FieldNeighbours near;
   near.count = impl_->nearest(p, near.index, near.d2);

@@ -9,6 +9,7 @@
 #include <deque>
 
 #include "drawing_grid.h"
+#include "normal_bound.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/weld.h"
@@ -37,7 +38,15 @@ constexpr double kSpacingGain = 1.1;
 // never lighter, so a highlight keeps its full size.
 constexpr double kStagger = 0.05;
 
+// NormalBound's cells, in particle spacings.
+constexpr double kBoundCell = 1.5;
+
 using detail::DrawingGrid;
+
+double particleSpacing(const IllustrationContext& ctx) {
+  const double diagonal = referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
+  return ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * diagonal;
+}
 
 struct LineSample {
   Vec3 position = Vec3::Zero();
@@ -77,6 +86,7 @@ class LineHatcher {
  private:
   LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
   bool allowed(const LineSample& s) const;
+  bool toneRulesOut(const SurfacePoint& sp, const Pass& pass);
   double dsepAt(const Pass& pass, const Tone& tone) const;
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
@@ -88,6 +98,8 @@ class LineHatcher {
   const IllustrationContext& ctx_;
   Illustration& out_;
   std::vector<DrawingGrid> grids_;
+  NormalBound bound_;
+  Vec3 light_ = Vec3::Zero();  // unit, toward the scene (params.light)
   double step_ = 1.0;      // drawing units per step
   double maxModelStep_ = 1.0;
   double maxArc_ = 1.0;
@@ -99,20 +111,22 @@ class LineHatcher {
   PassCounts counts_;
 };
 
-LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out) : ctx_(ctx), out_(out) {
+LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out)
+    : ctx_(ctx), out_(out), bound_(ctx.field, kBoundCell * particleSpacing(ctx)) {
   const IllustrationParams& p = ctx.params;
+  if (p.light) light_ = p.light->normalized();
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
   for (int g = 0; g < 4; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
   step_ = std::max(1e-6, std::min(ctx.mm(kLineStepMm), 0.5 * finest));
-  const double diagonal = referencedBounds(ctx.soup).value_or(Bounds{}).diagonal();
-  const double spacing = ctx.particles.spacing > 0.0 ? ctx.particles.spacing : 5e-3 * diagonal;
-  maxModelStep_ = 0.5 * spacing;
+  maxModelStep_ = 0.5 * particleSpacing(ctx);
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
   minGap_ = 1.5 * ctx.mm(p.penWidth);
 }
 
 // d_sep of the pass at `tone`: the map's coverage of the pass's family there, at the
 // line's staggered cosine, as evenly spaced lines of the pen; 0 where it does not draw.
+// It must stay 0 at every tone lighter (larger view and light cosines) than one where it
+// is 0: toneRulesOut relies on it.
 double LineHatcher::dsepAt(const Pass& pass, const Tone& tone) const {
   if (pass.family == 0) return tone.level == ToneLevel::Silhouette ? pass.dsepMin : 0.0;
   const double c = ctx_.coverage(tone.light + kStagger * stagger_, pass.family);
@@ -147,6 +161,22 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   return s;
 }
 
+// A seed whose tone is bounded (normal_bound.h) to where the pass does not draw: evaluate()
+// would give it d_sep 0; ruled out without the field's k-nearest query. Not with cast
+// shadows (they darken the tone).
+bool LineHatcher::toneRulesOut(const SurfacePoint& sp, const Pass& pass) {
+  if (ctx_.shadows) return false;
+  ToneBound b;
+  const Vec3 view = ctx_.camera.viewDirection(sp.position);
+  if (!bound_.toneBound(sp.position, ctx_.surface.normal(sp.triangle), view, ctx_.params.light ? &light_ : nullptr, b))
+    return false;
+  Tone t;
+  t.view = b.view;
+  t.light = b.light;
+  t.level = classifyTone(t.view, t.light, ctx_.params);
+  return dsepAt(pass, t) <= 0.0;
+}
+
 bool LineHatcher::allowed(const LineSample& s) const {
   return s.dsep > 0.0 && s.coherence >= kMinCoherence &&
          ctx_.visibility.visible(s.position, s.tone.view);
@@ -159,16 +189,17 @@ Stop LineHatcher::advance(const LineSample& cur, const Pass& pass, LineSample& n
       (ctx_.camera.toDrawing(cur.position + eps * cur.dir) - ctx_.camera.toDrawing(cur.position)).head<2>().norm() /
       eps;
   const double h = perModel > 0.0 ? std::min(step_ / perModel, maxModelStep_) : maxModelStep_;
-  auto snapped = [&](const Vec3& q, SurfacePoint& sp) {
-    sp = ctx_.surface.closest(q);
+  // The last sample's triangle is a hint: the same answer as closest(q), found faster.
+  auto snapped = [&](const Vec3& q, int hint, SurfacePoint& sp) {
+    sp = ctx_.surface.closest(q, hint);
     return sp.triangle >= 0 && sp.distance <= 0.5 * h + ctx_.visibility.baseTolerance();
   };
   SurfacePoint mid, end;
-  if (!snapped(cur.position + 0.5 * h * cur.dir, mid)) return kBoundary;
+  if (!snapped(cur.position + 0.5 * h * cur.dir, cur.triangle, mid)) return kBoundary;
   LineSample m = evaluate(mid, pass);
   if (m.coherence < kMinCoherence) return m.dsep <= 0.0 ? kTone : kSingular;
   if (m.dir.dot(cur.dir) < 0.0) m.dir = -m.dir;
-  if (!snapped(cur.position + h * m.dir, end)) return kBoundary;
+  if (!snapped(cur.position + h * m.dir, mid.triangle, end)) return kBoundary;
   next = evaluate(end, pass);
   if (next.dir.dot(m.dir) < 0.0) next.dir = -next.dir;
   if (next.dsep <= 0.0) return kTone;
@@ -234,7 +265,7 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
   if (grid.near(xy, 0.95 * pass.dsepMin, -1, 0.0, 0.0)) return false;
   stagger_ = uniformOf(static_cast<std::uint64_t>(nextLine_));
   const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
-  if (sp.triangle < 0) return false;
+  if (sp.triangle < 0 || toneRulesOut(sp, pass)) return false;
   LineSample seed = evaluate(sp, pass);
   if (!allowed(seed) || grid.near(seed.xy, 0.95 * seed.dsep, -1, 0.0, 0.0)) return false;
   // Trace both ways from the seed.

@@ -20,6 +20,8 @@
 // All positions and vectors are model coordinates; thread-safe (const queries).
 
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "hatch/core/types.h"
 #include "hatch/illustrate/illustrate.h"
@@ -78,6 +80,15 @@ class CrossField {
   FieldNeighbours neighbours(const Vec3& p) const;
   Vec3 normalAt(const Vec3& p, int triangle, const FieldNeighbours& near) const;
   FieldFrame fieldAt(const Vec3& p, const Vec3& normal, const FieldNeighbours& near) const;
+
+  // What normalAt reads, for bounds on it without the k-nearest query (normal_bound.h):
+  // whether it averages the particles' normals, how many particles neighbours(p) returns
+  // (neighbours + 1, at most size()), the particles' positions, and the particles within
+  // `radius` of p (indices and squared distances, any order).
+  bool smoothsNormals() const;
+  size_t neighbourCount() const;
+  Vec3 particlePosition(size_t i) const;
+  void particlesWithin(const Vec3& p, double radius, std::vector<std::pair<size_t, double>>& out) const;
 
  private:
   struct Impl;
