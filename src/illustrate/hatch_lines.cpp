@@ -10,6 +10,7 @@
 
 #include "drawing_grid.h"
 #include "normal_bound.h"
+#include "page_ink.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/tone.h"
 #include "hatch/mesh/weld.h"
@@ -37,6 +38,18 @@ constexpr double kSpacingGain = 1.1;
 // tone changes gradually there, as an illustrator's does, instead of in a hard band;
 // never lighter, so a highlight keeps its full size.
 constexpr double kStagger = 0.05;
+// The densest a family is drawn, as d_sep in pen widths: one pen width of paper between
+// lines (the smooth map's cross family at d = 0 asks 1.98). A family that makes up for the
+// lighter ones' shortfall (wantedCoverage) goes no denser.
+constexpr double kDensestSpacing = 2.0;
+// The scale the page's ink is measured at (PageInk), mm: the referee's tone blur, the
+// smallest at which lines read as tone.
+constexpr double kSeenBlurMm = 1.0;
+// PageInk cell, mm: a few cells per blur sigma.
+constexpr double kInkCellMm = 0.5;
+// Scan lattice marks (trySeed): no cosine seen yet; no surface seen (no family draws there).
+constexpr float kUnseen = -1.0f;
+constexpr float kNoSurface = 2.0f;
 
 // NormalBound's cells, in particle spacings.
 constexpr double kBoundCell = 1.5;
@@ -87,10 +100,12 @@ class LineHatcher {
   LineSample evaluate(const SurfacePoint& sp, const Pass& pass) const;
   bool allowed(const LineSample& s) const;
   bool toneRulesOut(const SurfacePoint& sp, const Pass& pass);
-  double dsepAt(const Pass& pass, const Tone& tone) const;
+  double wantedCoverage(int family, double d, const Vec2& xy) const;
+  double dsepAt(const Pass& pass, const Tone& tone, const Vec2& xy) const;
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
-  bool trySeed(const Vec2& xy, const Pass& pass);
+  bool drawsAt(int family, double d) const;
+  bool trySeed(const Vec2& xy, const Pass& pass, float* seen = nullptr);
   void seedBeside(const std::vector<LineSample>& line, const Pass& pass);
   void runPass(const Pass& pass);
   void emit(const std::vector<LineSample>& line, const Pass& pass);
@@ -100,6 +115,9 @@ class LineHatcher {
   std::vector<DrawingGrid> grids_;
   NormalBound bound_;
   Vec3 light_ = Vec3::Zero();  // unit, toward the scene (params.light)
+  PageInk ink_;            // the ink of the families drawn so far, seen from afar
+  int mapFamilies_ = 0;    // the families the tone map draws at its darkest level
+  std::vector<float> scanLight_;  // the later families' scan lattice: tone cosine seen (runPass)
   double step_ = 1.0;      // drawing units per step
   double maxModelStep_ = 1.0;
   double maxArc_ = 1.0;
@@ -112,7 +130,8 @@ class LineHatcher {
 };
 
 LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out)
-    : ctx_(ctx), out_(out), bound_(ctx.field, kBoundCell * particleSpacing(ctx)) {
+    : ctx_(ctx), out_(out), bound_(ctx.field, kBoundCell * particleSpacing(ctx)),
+      ink_(ctx.camera.width, ctx.camera.height, ctx.mm(kInkCellMm), ctx.mm(kSeenBlurMm), ctx.depth) {
   const IllustrationParams& p = ctx.params;
   if (p.light) light_ = p.light->normalized();
   const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
@@ -123,14 +142,35 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out)
   minGap_ = 1.5 * ctx.mm(p.penWidth);
 }
 
-// d_sep of the pass at `tone`: the map's coverage of the pass's family there, at the
-// line's staggered cosine, as evenly spaced lines of the pen; 0 where it does not draw.
-// It must stay 0 at every tone lighter (larger view and light cosines) than one where it
-// is 0: toneRulesOut relies on it.
-double LineHatcher::dsepAt(const Pass& pass, const Tone& tone) const {
+// The coverage family j adds at tone cosine d and drawing point xy: what the map asks of
+// families 1..j together there, T_j = 1 - prod_{i <= j} (1 - c_i(d)), over the paper the
+// lighter families actually left on the page (PageInk): 1 - (1 - T_j) / (1 - A). So a
+// family makes up for a lighter one that fell short (lines too short to be drawn, a rim too
+// thin for the cross lines along it) and draws less where it went over. At the map's
+// darkest level one more family than the map has (when it has fewer than three) carries
+// what is still missing of the target tone there.
+bool LineHatcher::drawsAt(int family, double d) const {
+  const int drawn = familiesAt(ctx_.toneMap, d);
+  return family <= drawn || (family == mapFamilies_ + 1 && drawn == mapFamilies_);
+}
+
+double LineHatcher::wantedCoverage(int family, double d, const Vec2& xy) const {
+  if (!drawsAt(family, d)) return 0.0;
+  const int drawn = familiesAt(ctx_.toneMap, d);
+  double paper = 1.0;  // 1 - T_j
+  for (int i = 1; i <= std::min(family, drawn); ++i) paper *= 1.0 - ctx_.coverage(d, i);
+  const double left = 1.0 - ink_.at(xy);
+  return left > paper ? 1.0 - paper / left : 0.0;
+}
+
+// d_sep of the pass at `tone` and xy: the coverage its family adds there (wantedCoverage), at
+// the line's staggered cosine, as evenly spaced lines of the pen; 0 where it does not draw.
+// At a given xy it must stay 0 at every tone lighter (larger view and light cosines) than
+// one where it is 0 (T_j never falls with darkness): toneRulesOut relies on it.
+double LineHatcher::dsepAt(const Pass& pass, const Tone& tone, const Vec2& xy) const {
   if (pass.family == 0) return tone.level == ToneLevel::Silhouette ? pass.dsepMin : 0.0;
-  const double c = ctx_.coverage(tone.light + kStagger * stagger_, pass.family);
-  return c >= kMinCoverage ? kSpacingGain * ctx_.mm(ctx_.params.penWidth) / c : 0.0;
+  const double c = wantedCoverage(pass.family, tone.light + kStagger * stagger_, xy);
+  return c >= kMinCoverage ? std::max(pass.dsepMin, kSpacingGain * ctx_.mm(ctx_.params.penWidth) / c) : 0.0;
 }
 
 // Normal and tone first (cheap); the field only where the pass could draw.
@@ -142,7 +182,7 @@ LineSample LineHatcher::evaluate(const SurfacePoint& sp, const Pass& pass) const
   const FieldNeighbours near = ctx_.field.neighbours(sp.position);
   const Vec3 n = ctx_.field.normalAt(sp.position, sp.triangle, near);
   s.tone = ctx_.tone(sp.position, n);
-  s.dsep = dsepAt(pass, s.tone);
+  s.dsep = dsepAt(pass, s.tone, s.xy);
   if (s.dsep <= 0.0) return s;
   if (pass.follow == Follow::Contour) {
     // The contour tangent: perpendicular to the normal and to the view, so it projects
@@ -174,7 +214,7 @@ bool LineHatcher::toneRulesOut(const SurfacePoint& sp, const Pass& pass) {
   t.view = b.view;
   t.light = b.light;
   t.level = classifyTone(t.view, t.light, ctx_.params);
-  return dsepAt(pass, t) <= 0.0;
+  return dsepAt(pass, t, ctx_.camera.toDrawing(sp.position).head<2>()) <= 0.0;
 }
 
 bool LineHatcher::allowed(const LineSample& s) const {
@@ -242,16 +282,25 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
 void LineHatcher::runPass(const Pass& pass) {
   counts_ = PassCounts{};
   // Scanline seeds at d_sep / 2; the JL neighbours of each accepted line come first.
+  // The later families share one lattice (d_sep min = kDensestSpacing) and remember the
+  // tone cosine seen at each point, so a family skips the points where it cannot draw.
   const double d = 0.5 * pass.dsepMin;
-  for (double y = 0.5 * d; y < ctx_.camera.height; y += d)
-    for (double x = 0.5 * d; x < ctx_.camera.width; x += d) {
-      if (!trySeed(Vec2(x, y), pass)) continue;
+  const bool shared = pass.family >= 2;
+  const size_t cols = static_cast<size_t>(std::ceil(ctx_.camera.width / d)) + 1;
+  if (shared && scanLight_.empty())
+    scanLight_.assign(cols * (static_cast<size_t>(std::ceil(ctx_.camera.height / d)) + 1), kUnseen);
+  size_t row = 0;
+  for (double y = 0.5 * d; y < ctx_.camera.height; y += d, ++row) {
+    size_t col = 0;
+    for (double x = 0.5 * d; x < ctx_.camera.width; x += d, ++col) {
+      if (!trySeed(Vec2(x, y), pass, shared ? &scanLight_[row * cols + col] : nullptr)) continue;
       while (!queue_.empty()) {
         std::vector<LineSample> line = std::move(queue_.front());
         queue_.pop_front();
         seedBeside(line, pass);
       }
     }
+  }
   Json j = Json::object();
   j["traced"] = counts_.traced;
   j["kept"] = counts_.kept;
@@ -259,14 +308,24 @@ void LineHatcher::runPass(const Pass& pass) {
   out_.stats["lines"][pass.name] = j;
 }
 
-bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass) {
+// `seen`: the tone cosine a previous pass found at xy (kUnseen: none yet), or null. A
+// family is drawn only at levels that a lighter cosine never reaches (drawsAt), so a
+// point whose cosine rules the family out is skipped whatever the line's stagger.
+bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass, float* seen) {
   if (!(xy.x() >= 0.0 && xy.y() >= 0.0 && xy.x() <= ctx_.camera.width && xy.y() <= ctx_.camera.height)) return false;
+  // (A little darker than the float kept: never skips a point the family could draw.)
+  if (seen && *seen != kUnseen && (*seen == kNoSurface || !drawsAt(pass.family, *seen - 1e-5))) return false;
   DrawingGrid& grid = grids_[pass.grid];
   if (grid.near(xy, 0.95 * pass.dsepMin, -1, 0.0, 0.0)) return false;
   stagger_ = uniformOf(static_cast<std::uint64_t>(nextLine_));
   const SurfacePoint sp = ctx_.visibility.surfaceAt(xy.x(), xy.y());
-  if (sp.triangle < 0 || toneRulesOut(sp, pass)) return false;
+  if (sp.triangle < 0) {
+    if (seen) *seen = kNoSurface;
+    return false;
+  }
+  if (toneRulesOut(sp, pass)) return false;
   LineSample seed = evaluate(sp, pass);
+  if (seen) *seen = static_cast<float>(seed.tone.light);
   if (!allowed(seed) || grid.near(seed.xy, 0.95 * seed.dsep, -1, 0.0, 0.0)) return false;
   // Trace both ways from the seed.
   const int id = nextLine_++;
@@ -311,27 +370,38 @@ void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pa
 void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
   std::vector<Vec2> xy(line.size());
   for (size_t i = 0; i < line.size(); ++i) xy[i] = line[i].xy;
+  const size_t before = pass.layer->strokes.size();
   emitStroke(*pass.layer, xy, pass.thick, !pass.thick, ctx_.params);
+  if (pass.family == 0) return;
+  for (size_t i = before; i < pass.layer->strokes.size(); ++i)
+    ink_.add(pass.layer->strokes[i], ctx_.mm(ctx_.params.penWidth));
 }
 
 void LineHatcher::run() {
   // One pass per family the tone map draws, lightest family first, each at the d_sep
-  // of its coverage (dsepAt); the third family goes to the cross pen.
+  // of the coverage it adds (dsepAt), then one more family where the map's darkest level
+  // is still short of its tone (wantedCoverage); the third family goes to the cross pen.
   const Pass kFamilies[3] = {{"hatch", Follow::Direction, 1, 0, 0, 0, &out_.hatch, false},
                              {"cross", Follow::Cross, 2, 0, 0, 1, &out_.cross, false},
                              {"diagonal", Follow::Diagonal, 3, 0, 0, 3, &out_.cross, false}};
+  while (mapFamilies_ < 3 && familyStart(ctx_.toneMap, mapFamilies_ + 1) > 0.0) ++mapFamilies_;
   std::vector<Pass> passes;
   const double pen = kSpacingGain * ctx_.mm(ctx_.params.penWidth);
+  const double densest = kDensestSpacing * ctx_.mm(ctx_.params.penWidth);
   for (const Pass& family : kFamilies) {
-    const double start = familyStart(ctx_.toneMap, family.family);
-    if (!(start > 0.0)) break;
-    // Coverage never falls with darkness (tone_map.h): densest at d = 0, lightest
-    // where the family fades in.
-    const double densest = ctx_.coverage(0.0, family.family);
-    if (densest < kMinCoverage) continue;
     Pass pass = family;
-    pass.dsepMin = pen / densest;
-    pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, ctx_.coverage(start, family.family)));
+    if (family.family == 1) {
+      // The first family draws the map's own coverage, which never falls with darkness
+      // (tone_map.h): densest at d = 0, lightest where it fades in.
+      const double most = ctx_.coverage(0.0, 1);
+      if (mapFamilies_ == 0 || most < kMinCoverage) continue;
+      pass.dsepMin = std::max(densest, pen / most);
+      pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, ctx_.coverage(familyStart(ctx_.toneMap, 1), 1)));
+    } else {
+      if (family.family > mapFamilies_ + 1) break;
+      pass.dsepMin = densest;
+      pass.dsepMax = std::max(densest, pen / kMinCoverage);
+    }
     passes.push_back(pass);
   }
   // The rim: thick lines along the contour inside the silhouette band, a thick stroke's
@@ -339,7 +409,10 @@ void LineHatcher::run() {
   const double rim = 2.0 * ctx_.mm(ctx_.params.silhouetteWidth);
   passes.push_back({"contour", Follow::Contour, 0, rim, rim, 2, &out_.silhouette, true});
   out_.stats["lines"] = Json::object();
-  for (const Pass& pass : passes) runPass(pass);
+  for (size_t i = 0; i < passes.size(); ++i) {
+    runPass(passes[i]);
+    if (i + 1 < passes.size() && passes[i + 1].family > 0) ink_.settle();  // what the next family reads
+  }
   Json stops = Json::object();
   for (int s = 0; s < kStops; ++s) stops[kStopNames[s]] = stops_[s];
   out_.stats["line_stops"] = stops;

@@ -14,8 +14,12 @@
 //   value map (tone_map.h; Jobard & Lefer's variable density): one pass per family the
 //   map draws, lightest first,
 //     1. direction field, 2. cross field, 3. their diagonal (cross pen),
-//   each with d_sep = kSpacingGain x penWidth / c, c the coverage the map asks of the
-//   family at the tone, drawn where c >= kMinCoverage. Each line shifts the level
+//   each with d_sep = kSpacingGain x penWidth / c, drawn where c >= kMinCoverage. Family 1's
+//   c is the map's; a later family's is what the map asks of it and the lighter families
+//   together over the paper those actually left, measured on the page (PageInk: their
+//   strokes' ink blurred 1 mm over the model), so it makes up their shortfall (never
+//   denser than kDensestSpacing pen widths); a map of fewer than three families gets one
+//   more family at its darkest level, for what is still missing there. Each line shifts the level
 //   borders by its own fixed amount (kStagger), so line ends stagger across a border.
 //   Lines stop where the map stops drawing their family, at occlusions and off the
 //   surface (StrokeVisibility), at boundaries (snapping jumps), at field
