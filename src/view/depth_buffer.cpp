@@ -6,18 +6,43 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
+#include <omp.h>
 
+#include "core/big_buffer.h"
 #include "hatch/core/error.h"
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace hatch {
 namespace {
 
 constexpr int kTile = 32;  // tile side, pixels
 constexpr float kFar = std::numeric_limits<float>::infinity();
+
+// The buffer's arrays and the scratch below are tens of MB at 829k faces and a 2048^2
+// buffer; their fresh 4 KB pages cost more to fault in than the rasterizing (core/big_buffer.h).
+using detail::BigVector;
+
+// Room for n values in v, its whole 2 MB pages advised as transparent huge pages before
+// anything touches them.
+template <class T>
+void reserveHuge(std::vector<T>& v, size_t n) {
+  v.reserve(n);
+#ifdef __linux__
+  constexpr uintptr_t kHuge = uintptr_t(2) << 20;
+  const uintptr_t a = (reinterpret_cast<uintptr_t>(v.data()) + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t e = reinterpret_cast<uintptr_t>(v.data() + n) & ~(kHuge - 1);
+  if (e > a) madvise(reinterpret_cast<void*>(a), e - a, MADV_HUGEPAGE);  // advice only
+#endif
+}
 
 // A vertex in pixel coordinates; w = 1/depth (perspective) or depth (orthographic),
 // the quantity that is linear in screen space.
@@ -57,8 +82,6 @@ void clipNear(const std::array<Vec3, 3>& v, double nearPlane, std::vector<std::a
 void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int x1, int y1, int cols,
                float* depth, int* tri) {
   const ScreenVertex &a = t[0], &b = t[1], &c = t[2];
-  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-  if (!(std::abs(area) > 0) || !std::isfinite(area)) return;
   const double minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
   const double minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
   // Pixel i's centre is i + 0.5: covered columns satisfy minX <= i + 0.5 <= maxX.
@@ -66,6 +89,9 @@ void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int
   const int i1 = static_cast<int>(std::min<double>(x1 - 1, std::floor(maxX - 0.5)));
   const int j0 = static_cast<int>(std::max<double>(y0, std::ceil(minY - 0.5)));
   const int j1 = static_cast<int>(std::min<double>(y1 - 1, std::floor(maxY - 0.5)));
+  if (i0 > i1 || j0 > j1) return;  // no pixel centre in the box (most triangles of a fine mesh)
+  const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+  if (!(std::abs(area) > 0) || !std::isfinite(area)) return;
   const double inv = 1.0 / area;
   for (int j = j0; j <= j1; ++j) {
     const double py = j + 0.5;
@@ -73,9 +99,11 @@ void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int
       const double px = i + 0.5;
       // Barycentric weights (positive inside for either winding).
       const double l0 = ((c.x - b.x) * (py - b.y) - (c.y - b.y) * (px - b.x)) * inv;
+      if (l0 < 0) continue;
       const double l1 = ((a.x - c.x) * (py - c.y) - (a.y - c.y) * (px - c.x)) * inv;
+      if (l1 < 0) continue;
       const double l2 = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) * inv;
-      if (l0 < 0 || l1 < 0 || l2 < 0) continue;
+      if (l2 < 0) continue;
       const double w = l0 * a.w + l1 * b.w + l2 * c.w;
       const float d = static_cast<float>(perspective ? 1.0 / w : w);
       const size_t k = static_cast<size_t>(j) * cols + i;
@@ -90,8 +118,8 @@ void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int
 // The screen triangles to draw: soup triangles wholly in front of the near plane
 // (by index) plus clipped pieces (with the index of the triangle they came from).
 struct ScreenScene {
-  std::vector<ScreenVertex> vertices;  // per soup vertex
-  std::vector<int> direct;             // soup triangles drawn from `vertices`
+  BigVector<ScreenVertex> vertices;    // per soup vertex
+  BigVector<int> direct;               // soup triangles drawn from `vertices`
   std::vector<ScreenTri> pieces;       // clipped pieces
   std::vector<int> pieceTri;           // their soup triangle
 };
@@ -100,8 +128,8 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   const int nv = static_cast<int>(soup.positions.size());
   const int nt = static_cast<int>(soup.triangles.size());
   const bool clip = !cam.orthographic;
-  std::vector<Vec3> camPos(nv);
-  std::vector<char> inFront(nv);
+  BigVector<Vec3> camPos(nv);
+  BigVector<char> inFront(nv);
   ScreenScene s;
   s.vertices.resize(nv);
   const Projector proj{cam, ppu};
@@ -114,7 +142,7 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
     inFront[v] = !clip || -camPos[v].z() >= cam.nearPlane;
   }
   // Per triangle: 0 behind the near plane, 1 wholly in front, 2 crossing, 3 bad index.
-  std::vector<char> state(nt);
+  BigVector<char> state(nt);
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < nt; ++t) {
     const Tri& f = soup.triangles[t];
@@ -148,7 +176,7 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
 struct TileBins {
   int tilesX = 0, tilesY = 0;
   std::vector<int> start;    // per tile, offsets into entries (tiles + 1 values)
-  std::vector<int> entries;  // item indices
+  BigVector<int> entries;    // item indices
 };
 
 template <class ItemFn>
@@ -156,7 +184,7 @@ TileBins binItems(int nItems, const ItemFn& item, int cols, int rows) {
   TileBins bins;
   const int tx = bins.tilesX = (cols + kTile - 1) / kTile;
   const int ty = bins.tilesY = (rows + kTile - 1) / kTile;
-  std::vector<std::array<int, 4>> box(nItems);  // tile range x0, y0, x1, y1 (inclusive)
+  BigVector<std::array<int, 4>> box(nItems);  // tile range x0, y0, x1, y1 (inclusive)
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nItems; ++k) {
     const ScreenTri t = item(k);
@@ -169,19 +197,33 @@ TileBins binItems(int nItems, const ItemFn& item, int cols, int rows) {
               std::min(ty - 1, tileOf(maxY, ty))};
     if (!std::isfinite(minX + maxX + minY + maxY)) box[k] = {1, 1, 0, 0};
   }
-  std::vector<size_t> count(static_cast<size_t>(tx) * ty + 1, 0);
-  for (const auto& b : box)
-    for (int y = b[1]; y <= b[3]; ++y)
-      for (int x = b[0]; x <= b[2]; ++x) ++count[static_cast<size_t>(y) * tx + x + 1];
-  for (size_t k = 1; k < count.size(); ++k) count[k] += count[k - 1];
-  if (count.back() > (size_t(1) << 30))
-    throw Error(Error::Kind::Runtime, "", "depth buffer: too many triangle-tile overlaps");
-  bins.start.assign(count.begin(), count.end());
-  bins.entries.resize(count.back());
-  std::vector<int> fill(bins.start.begin(), bins.start.end() - 1);
-  for (int k = 0; k < nItems; ++k)
-    for (int y = box[k][1]; y <= box[k][3]; ++y)
-      for (int x = box[k][0]; x <= box[k][2]; ++x) bins.entries[fill[static_cast<size_t>(y) * tx + x]++] = k;
+  // Counted and filled by contiguous chunks of items, one per thread: chunk c's items go
+  // after those of chunks < c in every tile, so each tile lists its items in item order
+  // whatever the number of chunks.
+  const size_t nTiles = static_cast<size_t>(tx) * ty;
+  const int nChunks = std::max(1, std::min(omp_get_max_threads(), nItems / 4096 + 1));
+  auto chunkBegin = [&](int c) { return static_cast<int>(static_cast<long long>(nItems) * c / nChunks); };
+  std::vector<std::vector<size_t>> at(nChunks, std::vector<size_t>(nTiles, 0));  // per chunk: count, then offset
+#pragma omp parallel for schedule(static, 1)
+  for (int c = 0; c < nChunks; ++c)
+    for (int k = chunkBegin(c); k < chunkBegin(c + 1); ++k)
+      for (int y = box[k][1]; y <= box[k][3]; ++y)
+        for (int x = box[k][0]; x <= box[k][2]; ++x) ++at[c][static_cast<size_t>(y) * tx + x];
+  bins.start.assign(nTiles + 1, 0);
+  size_t total = 0;
+  for (size_t t = 0; t < nTiles; ++t) {
+    if (total > (size_t(1) << 30)) break;
+    bins.start[t] = static_cast<int>(total);
+    for (int c = 0; c < nChunks; ++c) total += std::exchange(at[c][t], total);
+  }
+  if (total > (size_t(1) << 30)) throw Error(Error::Kind::Runtime, "", "depth buffer: too many triangle-tile overlaps");
+  bins.start[nTiles] = static_cast<int>(total);
+  bins.entries.resize(total);
+#pragma omp parallel for schedule(static, 1)
+  for (int c = 0; c < nChunks; ++c)
+    for (int k = chunkBegin(c); k < chunkBegin(c + 1); ++k)
+      for (int y = box[k][1]; y <= box[k][3]; ++y)
+        for (int x = box[k][0]; x <= box[k][2]; ++x) bins.entries[at[c][static_cast<size_t>(y) * tx + x]++] = k;
   return bins;
 }
 
@@ -195,6 +237,8 @@ DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double 
   if (!(c * r <= kMaxDepthBufferPixels)) throw Error(Error::Kind::Usage, "", "depth buffer too large");
   cols_ = std::max(1, static_cast<int>(c));
   rows_ = std::max(1, static_cast<int>(r));
+  reserveHuge(depth_, static_cast<size_t>(cols_) * rows_);
+  reserveHuge(triangle_, static_cast<size_t>(cols_) * rows_);
   depth_.assign(static_cast<size_t>(cols_) * rows_, kFar);
   triangle_.assign(depth_.size(), -1);
 
@@ -212,7 +256,7 @@ DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double 
   const TileBins bins = binItems(nItems, item, cols_, rows_);
   const int tilesX = bins.tilesX, nTiles = bins.tilesX * bins.tilesY;
   const std::vector<int>& start = bins.start;
-  const std::vector<int>& entries = bins.entries;
+  const BigVector<int>& entries = bins.entries;
   const bool perspective = !camera.orthographic;
 #pragma omp parallel for schedule(dynamic, 4)
   for (int tile = 0; tile < nTiles; ++tile) {

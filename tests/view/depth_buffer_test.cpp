@@ -223,6 +223,26 @@ TEST(DepthBuffer, SameBufferForAnyThreadCount) {
     }
 }
 
+// Enough triangles that the binning splits them into one chunk per thread (4096 a chunk at least).
+TEST(DepthBuffer, SameBufferForAnyThreadCountWhenBinnedByChunks) {
+  const TriangleSoup s = test::merge(test::icosphere(5), test::icosphere(5, 0.6, Vec3(0.5, 0.2, 0.9)));
+  ASSERT_GT(s.triangles.size(), 3u * 4096u);
+  Camera cam = makeCamera(s, test::viewParams(15, 25, false), 200, 150);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const DepthBuffer a(s, cam, 3.0);
+  for (int threads : {2, 3}) {
+    omp_set_num_threads(threads);
+    const DepthBuffer b(s, cam, 3.0);
+    for (int j = 0; j < a.rows(); ++j)
+      for (int i = 0; i < a.cols(); ++i) {
+        ASSERT_EQ(a.pixelDepth(i, j), b.pixelDepth(i, j)) << threads;
+        ASSERT_EQ(a.pixelTriangle(i, j), b.pixelTriangle(i, j)) << threads;
+      }
+  }
+  omp_set_num_threads(saved);
+}
+
 TEST(DepthBuffer, WholeSuiteRasterizes) {
   for (const auto& m : test::meshSuite()) {
     Camera cam = makeCamera(m.soup, test::viewParams(30, 20, false), 210, 297);
