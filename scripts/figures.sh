@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates docs/figures/: the paper's Figures 3, 4, 6, 7 and a Figure 8-like
-# gallery over the shipped models (and ../shared/data's research models when that
+# gallery over the shipped models, the tonal value maps and the presets (and ../shared/data's research models when that
 # folder exists), in both styles. SVGs beside PNGs (rasterized with rsvg-convert).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -63,6 +63,13 @@ for m in "$root"/data/*.obj "$root"/data/*.off "$root"/data/*.ply \
   for style in lines paper; do
     render "gallery-$n-$style" "$m" --style "$style"
   done
+done
+
+# The tonal value maps (data/tone-maps) on spot, 360 px wide for the README
+for t in paper smooth triple; do
+  "$hatch" "$root/data/spot.obj" -o "$fig/tone-map-$t.svg" --tone-map "$t"
+  rsvg-convert -b white -w 360 -o "$fig/tone-map-$t.png" "$fig/tone-map-$t.svg"
+  echo "figures: $fig/tone-map-$t.png"
 done
 
 # The presets (data/presets) on spot, each page scaled to 400 px wide for the README

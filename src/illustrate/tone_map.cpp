@@ -74,6 +74,12 @@ ToneMap builtinToneMap(const std::string& name, double theta1, double theta2, do
   } else {
     usageError("--tone-map: no built-in map '" + name + "' (use " + kToneMapNames + " or a .toml file)");
   }
+  // theta1 >= 1 asks for no highlight at all (the paper's Figure 3 hatches every point): the level
+  // below the highlight then starts at d = 1.
+  if (map.levels[1].cosine >= 1.0) {
+    map.levels.erase(map.levels.begin());
+    map.levels.front().cosine = 1.0;
+  }
   validateToneMap(map);
   return map;
 }

@@ -68,7 +68,9 @@ TEST(NormalBound, WithoutSmoothingTheBoundIsTheTrianglesTone) {
     detail::ToneBound tb;
     const bool facing = -view.dot(nt) > 1e-6;
     ASSERT_EQ(bound.toneBound(soup.positions[soup.triangles[t][0]], nt, view, nullptr, tb), facing);
-    if (facing) EXPECT_NEAR(tb.view, viewCosine(view, nt), 1e-8);
+    if (facing) {
+      EXPECT_NEAR(tb.view, viewCosine(view, nt), 1e-8);
+    }
   }
 }
 

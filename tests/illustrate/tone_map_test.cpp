@@ -54,7 +54,9 @@ void checkRules(const ToneMap& map) {
     for (int j = 1; j <= 3; ++j) {
       const double c = familyCoverage(map, d, j);
       EXPECT_GE(c, lastCoverage[j] - 1e-12) << "family " << j << " at d " << d;
-      if (j > families) EXPECT_EQ(c, 0.0) << "family " << j << " at d " << d;
+      if (j > families) {
+        EXPECT_EQ(c, 0.0) << "family " << j << " at d " << d;
+      }
       lastCoverage[j] = c;
       paper *= 1.0 - c;
     }
@@ -98,6 +100,19 @@ TEST(ToneMap, PaperMapIsThePapersLevels) {
   const ToneMap triple = builtinToneMap("triple", 0.8, 0.45, 0.35, 1.2, 1.2);
   EXPECT_EQ(familiesAt(triple, 0.4), 3);
   EXPECT_GT(targetTone(triple, 0.7), targetTone(triple, 0.75));  // smooth
+}
+
+// --theta1 1 (the paper's Figure 3) leaves no highlight: every point facing the eye is hatched.
+TEST(ToneMap, ThetaOneOfOneHatchesEveryPoint) {
+  for (const char* name : {"paper", "smooth", "triple"}) {
+    SCOPED_TRACE(name);
+    const ToneMap m = builtinToneMap(name, 1.0, 0.45, 0.35, 1.2, 1.2);
+    EXPECT_EQ(familiesAt(m, 1.0), 1);
+    EXPECT_GT(targetTone(m, 1.0), 0.0);
+    EXPECT_EQ(familiesAt(m, 0.2), builtinToneMap(name, 0.9, 0.45, 0.35, 1.2, 1.2).levels.back().families);
+  }
+  EXPECT_EQ(familiesAt(builtinToneMap("paper", 1.0, 0.999, 0.35, 1.2, 1.2), 0.99), 2);  // Figure 3b: all cross
+  EXPECT_THROW(builtinToneMap("paper", 0.4, 0.45, 0.35, 1.2, 1.2), Error);  // theta1 below theta2
 }
 
 TEST(ToneMap, TomlErrorsNameTheFileAndLine) {
@@ -170,7 +185,7 @@ ToneMap uniformMap(double tone) {
 TEST(ToneMap, PaperLevelInkIsTheToneAndEven) {
   const test::Scene scene = test::makeScene(test::icosphere(5), CameraParams{}, 100000);
   const ToneImage lambert = computeLambertTone(scene.soup, scene.camera, *scene.depth, Vec3::Zero());
-  for (const auto [tone, most] : {std::pair{0.1, 0.45}, {0.15, 0.32}, {0.2, 0.25}}) {
+  for (const auto& [tone, most] : {std::pair{0.1, 0.45}, {0.15, 0.32}, {0.2, 0.25}}) {
     IllustrationParams p = test::defaultParams(StrokeStyle::Paper);
     p.toneMap = uniformMap(tone);
     const Illustration ill = test::illustrateScene(scene, p);
