@@ -11,12 +11,8 @@ DrawingGrid::DrawingGrid(double width, double height, double cell) {
   cols_ = std::clamp(static_cast<int>(std::ceil(std::max(width, cell_) / cell_)), 1, 1 << 14);
   rows_ = std::clamp(static_cast<int>(std::ceil(std::max(height, cell_) / cell_)), 1, 1 << 14);
   cell_ = std::max(cell_, std::max(width / cols_, height / rows_));
+  inverseCell_ = 1.0 / cell_;
   cells_.resize(static_cast<size_t>(cols_) * rows_);
-}
-
-int DrawingGrid::cellOf(double v, int n) const {
-  if (!(v > 0.0)) return 0;  // also NaN
-  return std::min(n - 1, static_cast<int>(v / cell_));
 }
 
 size_t DrawingGrid::index(const Vec2& p) const {

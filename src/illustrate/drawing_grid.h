@@ -4,6 +4,7 @@
 // Coordinates and distances are drawing units; points outside the drawing fall in
 // the border cells. Queries are exact (every sample within the radius is seen).
 
+#include <algorithm>
 #include <vector>
 
 #include "hatch/core/types.h"
@@ -28,11 +29,15 @@ class DrawingGrid {
     int line;
     double arc;
   };
-  int cellOf(double v, int n) const;
+  // Monotone in v, so a query's cell range holds every sample within its radius.
+  int cellOf(double v, int n) const {
+    if (!(v > 0.0)) return 0;  // also NaN
+    return std::min(n - 1, static_cast<int>(v * inverseCell_));
+  }
   size_t index(const Vec2& p) const;
 
   int cols_ = 1, rows_ = 1;
-  double cell_ = 1.0;
+  double cell_ = 1.0, inverseCell_ = 1.0;
   std::vector<std::vector<Entry>> cells_;
 };
 
