@@ -65,7 +65,8 @@ void PageInk::settle() {
   for (size_t i = 0; i < family_.size(); ++i) family_[i] = static_cast<float>(family_[i] / area * mask_[i]);
   const std::vector<float> seen = blurred(family_);
   for (size_t i = 0; i < coverage_.size(); ++i) {
-    const double c = blurredMask_[i] > 1e-3f && mask_[i] > 0.0f ? std::min(kMaxCoverage, static_cast<double>(seen[i] / blurredMask_[i])) : 0.0;
+    const bool onModel = blurredMask_[i] > 1e-3f && mask_[i] > 0.0f;
+    const double c = onModel ? std::min(kMaxCoverage, static_cast<double>(seen[i] / blurredMask_[i])) : 0.0;
     coverage_[i] = static_cast<float>(1.0 - (1.0 - coverage_[i]) * (1.0 - c));
   }
   std::fill(family_.begin(), family_.end(), 0.0f);
