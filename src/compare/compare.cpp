@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/gaussian_blur.h"
 #include "hatch/core/error.h"
 #include "hatch/output/write.h"
 
@@ -61,31 +62,14 @@ Image coverage(const PlotLayer* layer, const Raster& r, const CompareParams& p) 
   const GrayImage g = rasterize(d, r.pixelsPerMm);
   Image img(static_cast<size_t>(r.cols) * r.rows, 0.0f);
   for (int y = 0; y < std::min(g.rows, r.rows); ++y)
-    for (int x = 0; x < std::min(g.cols, r.cols); ++x) img[static_cast<size_t>(y) * r.cols + x] = (255 - g.at(x, y)) / 255.0f;
+    for (int x = 0; x < std::min(g.cols, r.cols); ++x)
+      img[static_cast<size_t>(y) * r.cols + x] = (255 - g.at(x, y)) / 255.0f;
   return img;
 }
 
-// Separable Gaussian blur (sigma in pixels, kernel cut at 3 sigma, zero outside the page).
+// Separable Gaussian blur (sigma in pixels, zero outside the page; float sums).
 Image blur(const Image& in, const Raster& r, double sigma) {
-  const int radius = std::max(1, static_cast<int>(std::ceil(3 * sigma)));
-  std::vector<float> k(2 * radius + 1);
-  double sum = 0;
-  for (int i = -radius; i <= radius; ++i) sum += k[i + radius] = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)));
-  for (float& w : k) w = static_cast<float>(w / sum);
-  Image tmp(in.size(), 0.0f), out(in.size(), 0.0f);
-  for (int y = 0; y < r.rows; ++y)
-    for (int x = 0; x < r.cols; ++x) {
-      float acc = 0;
-      for (int i = std::max(-radius, -x); i <= std::min(radius, r.cols - 1 - x); ++i) acc += k[i + radius] * in[size_t(y) * r.cols + x + i];
-      tmp[size_t(y) * r.cols + x] = acc;
-    }
-  for (int y = 0; y < r.rows; ++y)
-    for (int x = 0; x < r.cols; ++x) {
-      float acc = 0;
-      for (int i = std::max(-radius, -y); i <= std::min(radius, r.rows - 1 - y); ++i) acc += k[i + radius] * tmp[size_t(y + i) * r.cols + x];
-      out[size_t(y) * r.cols + x] = acc;
-    }
-  return out;
+  return detail::gaussianBlur<float>(in, r.cols, r.rows, sigma);
 }
 
 const PlotLayer* find(const PlotDrawing& d, const std::string& name) {
@@ -101,13 +85,16 @@ void judge(LayerComparison& c, double t) {
   const double strokes = relative(double(c.strokesA), double(c.strokesB));
   const double strokeGap = std::abs(double(c.strokesA) - double(c.strokesB));
   if (!c.inA || !c.inB) c.beyond = c.inA ? "only in A" : "only in B";
-  else if (relative(c.inkA, c.inkB) > t) c.beyond = "ink length differs by " + fmt("%.1f%%", 100 * relative(c.inkA, c.inkB));
+  else if (relative(c.inkA, c.inkB) > t)
+    c.beyond = "ink length differs by " + fmt("%.1f%%", 100 * relative(c.inkA, c.inkB));
   else if (strokes > 4 * t && strokeGap > 2) c.beyond = "stroke count differs by " + fmt("%.1f%%", 100 * strokes);
   else if (c.maxDiff > t) c.beyond = "max density difference " + fmt("%.3f", c.maxDiff) + " > " + fmt("%g", t);
-  else if (c.meanDiff > t / 10) c.beyond = "mean density difference " + fmt("%.4f", c.meanDiff) + " > " + fmt("%g", t / 10);
+  else if (c.meanDiff > t / 10)
+    c.beyond = "mean density difference " + fmt("%.4f", c.meanDiff) + " > " + fmt("%g", t / 10);
 }
 
-void measureDensity(LayerComparison& c, const PlotLayer* a, const PlotLayer* b, const Raster& r, const CompareParams& p) {
+void measureDensity(LayerComparison& c, const PlotLayer* a, const PlotLayer* b, const Raster& r,
+                    const CompareParams& p) {
   const Image da = blur(coverage(a, r, p), r, p.blurMm * r.pixelsPerMm);
   const Image db = blur(coverage(b, r, p), r, p.blurMm * r.pixelsPerMm);
   double sum = 0, peak = 0;
@@ -172,8 +159,9 @@ std::string formatComparison(const Comparison& c, const CompareParams& p) {
   const std::string t = fmt("%g", p.tolerance);
   if (c.within()) out += "same within tolerance " + t + "\n";
   else
-    out += "DIFFERENT: " + std::to_string(beyond) + " of " + std::to_string(c.layers.size()) + " layers beyond tolerance " +
-           t + (c.samePage ? "" : ", pages differ") + (c.sameOrder ? "" : ", layer order differs") + "\n";
+    out += "DIFFERENT: " + std::to_string(beyond) + " of " + std::to_string(c.layers.size()) +
+           " layers beyond tolerance " + t + (c.samePage ? "" : ", pages differ") +
+           (c.sameOrder ? "" : ", layer order differs") + "\n";
   return out;
 }
 

@@ -105,6 +105,7 @@ class LineHatcher {
   Stop advance(const LineSample& cur, const Pass& pass, LineSample& next) const;
   std::vector<LineSample> traceHalf(const LineSample& seed, double sign, const Pass& pass, int line);
   bool drawsAt(int family, double d) const;
+  bool drawsWith(int family, int drawn) const;
   bool trySeed(const Vec2& xy, const Pass& pass, float* seen = nullptr);
   void seedBeside(const std::vector<LineSample>& line, const Pass& pass);
   void runPass(const Pass& pass);
@@ -149,14 +150,16 @@ LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out)
 // thin for the cross lines along it) and draws less where it went over. At the map's
 // darkest level one more family than the map has (when it has fewer than three) carries
 // what is still missing of the target tone there.
-bool LineHatcher::drawsAt(int family, double d) const {
-  const int drawn = familiesAt(ctx_.toneMap, d);
+bool LineHatcher::drawsAt(int family, double d) const { return drawsWith(family, familiesAt(ctx_.toneMap, d)); }
+
+// `drawn`: the families the map draws at the cosine in question (familiesAt).
+bool LineHatcher::drawsWith(int family, int drawn) const {
   return family <= drawn || (family == mapFamilies_ + 1 && drawn == mapFamilies_);
 }
 
 double LineHatcher::wantedCoverage(int family, double d, const Vec2& xy) const {
-  if (!drawsAt(family, d)) return 0.0;
   const int drawn = familiesAt(ctx_.toneMap, d);
+  if (!drawsWith(family, drawn)) return 0.0;
   double paper = 1.0;  // 1 - T_j
   for (int i = 1; i <= std::min(family, drawn); ++i) paper *= 1.0 - ctx_.coverage(d, i);
   const double left = 1.0 - ink_.at(xy);
@@ -396,7 +399,8 @@ void LineHatcher::run() {
       const double most = ctx_.coverage(0.0, 1);
       if (mapFamilies_ == 0 || most < kMinCoverage) continue;
       pass.dsepMin = std::max(densest, pen / most);
-      pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, ctx_.coverage(familyStart(ctx_.toneMap, 1), 1)));
+      const double lightest = ctx_.coverage(familyStart(ctx_.toneMap, 1), 1);
+      pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, lightest));
     } else {
       if (family.family > mapFamilies_ + 1) break;
       pass.dsepMin = densest;

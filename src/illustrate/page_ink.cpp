@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/gaussian_blur.h"
+
 namespace hatch::detail {
 namespace {
 
@@ -79,41 +81,10 @@ double PageInk::at(const Vec2& xy) const {
   return sum;
 }
 
-// Separable Gaussian, zero outside the raster. Only over the box of the nonzero cells
-// grown by the kernel's radius: outside it every sum is of zeros, and inside the zero
-// terms skipped add nothing (the values are non-negative), so the result is the full
-// convolution's, bit for bit.
+// Only over the box of the nonzero cells grown by the kernel's radius (gaussian_blur.h):
+// the ink is non-negative, so that is the full blur, bit for bit.
 std::vector<float> PageInk::blurred(const std::vector<float>& in) const {
-  const int r = std::max(1, static_cast<int>(std::ceil(3.0 * sigma_)));
-  std::vector<double> k(2 * static_cast<size_t>(r) + 1);
-  for (int i = -r; i <= r; ++i) k[static_cast<size_t>(i + r)] = std::exp(-0.5 * i * i / (sigma_ * sigma_));
-  double sum = 0.0;
-  for (double v : k) sum += v;
-  for (double& v : k) v /= sum;
-  std::vector<float> tmp(in.size(), 0.0f), out(in.size(), 0.0f);
-  int x0 = cols_, x1 = -1, y0 = rows_, y1 = -1;  // the nonzero cells' box
-  for (int y = 0; y < rows_; ++y)
-    for (int x = 0; x < cols_; ++x)
-      if (in[static_cast<size_t>(y) * cols_ + x] != 0.0f) {
-        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-      }
-  if (x1 < 0) return out;
-  const int xa = std::max(0, x0 - r), xb = std::min(cols_ - 1, x1 + r);
-  for (int y = y0; y <= y1; ++y)
-    for (int x = xa; x <= xb; ++x) {
-      double acc = 0.0;
-      for (int i = std::max(-r, x0 - x); i <= std::min(r, x1 - x); ++i)
-        acc += k[static_cast<size_t>(i + r)] * in[static_cast<size_t>(y) * cols_ + x + i];
-      tmp[static_cast<size_t>(y) * cols_ + x] = static_cast<float>(acc);
-    }
-  for (int y = std::max(0, y0 - r); y <= std::min(rows_ - 1, y1 + r); ++y)
-    for (int x = xa; x <= xb; ++x) {
-      double acc = 0.0;
-      for (int i = std::max(-r, y0 - y); i <= std::min(r, y1 - y); ++i)
-        acc += k[static_cast<size_t>(i + r)] * tmp[static_cast<size_t>(y + i) * cols_ + x];
-      out[static_cast<size_t>(y) * cols_ + x] = static_cast<float>(acc);
-    }
-  return out;
+  return gaussianBlur<double>(in, cols_, rows_, sigma_, nonzeroBox(in, cols_, rows_));
 }
 
 }  // namespace hatch::detail
