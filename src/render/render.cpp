@@ -187,6 +187,15 @@ void planPlot(const RenderParams& p, Drawing& drawing, Json& stats) {
   stats["plotter"] = p.plotter->name;
 }
 
+// --threads N (0: OpenMP's default, OMP_NUM_THREADS or every processor), but at most the
+// processors this process may run on (its affinity mask): a thread beyond them only waits
+// for a core, and every barrier of the passes waits for it. The output never depends on it.
+void useThreads(int threads) {
+  const int procs = std::max(1, omp_get_num_procs());
+  if (threads > procs || (threads == 0 && omp_get_max_threads() > procs)) omp_set_num_threads(procs);
+  else if (threads > 0) omp_set_num_threads(threads);
+}
+
 Illustration illustrateScene(const RenderParams& p, const Scene& scene, const ParticleSet& particles) {
   return illustrate(scene.soup, scene.surface, particles, scene.camera, scene.depth, illustrationParams(p),
                     scene.shadows.get());
@@ -251,7 +260,7 @@ void validateParams(const RenderParams& params) { validate(params); }
 
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
-  if (params.threads > 0) omp_set_num_threads(params.threads);
+  useThreads(params.threads);
   Json stats = Json::object();
   stats["model"] = std::filesystem::path(modelPath).filename().string();
   StageTimer timer;
@@ -286,7 +295,7 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
                         const FrameCallback& onFrame) {
   validate(params);
-  if (params.threads > 0) omp_set_num_threads(params.threads);
+  useThreads(params.threads);
   RenderResult result;
   Json& stats = result.stats;
   stats = model.stats;

@@ -17,6 +17,20 @@ namespace {
 constexpr long kAhead = 8;  // particles (measured: 4 to 32 alike)
 }
 
+void collideRange(FluidState& s, SurfaceTracker& surface, long i0, long i1) {
+  for (long i = i0; i < i1; ++i) {
+    // The triangle a few particles on.
+    if (i + kAhead < i1) detail::prefetchTriangle(surface.index(), s.triangle[i + kAhead]);
+    const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
+    if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
+    s.position[i] = hit.position;
+    s.triangle[i] = hit.triangle;
+    if (hit.normal.squaredNorm() > 0.5) s.normal[i] = hit.normal;  // degenerate triangle: keep the previous normal
+    const Vec3& ni = s.normal[i];
+    s.velocity[i] -= s.velocity[i].dot(ni) * ni;
+  }
+}
+
 void collide(FluidState& s, SurfaceTracker& surface) {
   const long n = static_cast<long>(s.size());
   s.normal.resize(n, Vec3::Zero());
@@ -27,17 +41,7 @@ void collide(FluidState& s, SurfaceTracker& surface) {
   {
     const long threads = omp_get_num_threads(), t = omp_get_thread_num(), q = n / threads, r = n % threads;
     const long begin = t * q + std::min(t, r), end = begin + q + (t < r ? 1 : 0);
-    for (long i = begin; i < end; ++i) {
-      // The triangle a few particles on.
-      if (i + kAhead < end) detail::prefetchTriangle(surface.index(), s.triangle[i + kAhead]);
-      const SurfacePoint hit = surface.closest(i, s.position[i], s.triangle[i]);  // last triangle as hint
-      if (hit.triangle < 0) continue;  // empty surface: nothing to collide with
-      s.position[i] = hit.position;
-      s.triangle[i] = hit.triangle;
-      if (hit.normal.squaredNorm() > 0.5) s.normal[i] = hit.normal;  // degenerate triangle: keep the previous normal
-      const Vec3& ni = s.normal[i];
-      s.velocity[i] -= s.velocity[i].dot(ni) * ni;
-    }
+    collideRange(s, surface, begin, end);
   }
 }
 

@@ -17,6 +17,8 @@
 #include <limits>
 #include <sstream>
 
+#include <omp.h>
+
 #include "hatch/core/error.h"
 #include "hatch/geometry/surface_tracker.h"
 #include "hatch/geometry/triangle_index.h"
@@ -56,14 +58,28 @@ void validate(const ParticleSet& p, const SphParams& params) {
     if (!x.allFinite()) usageError("SPH: particle positions must be finite");
 }
 
+// What a step's checks need, per thread, then merged (maxima and counts: the same in any order).
+struct StepChecks {
+  double maxV2 = 0.0, maxOut2 = 0.0;  // before collision: speed^2, squared distance from the box centre
+  long badMotion = 0;                 // NaN or infinite positions or velocities
+  double lo = 1.0, hi = 1.0, far2 = 0.0;  // after: density ratio range, motion^2 since the neighbour build
+  long badDensity = 0;
+  void merge(const StepChecks& o) {
+    maxV2 = std::max(maxV2, o.maxV2); maxOut2 = std::max(maxOut2, o.maxOut2); badMotion += o.badMotion;
+    lo = std::min(lo, o.lo); hi = std::max(hi, o.hi); far2 = std::max(far2, o.far2); badDensity += o.badDensity;
+  }
+};
+
 }  // namespace
 
 struct SphSolver::Impl {
   Impl(ParticleSet particles, const TriangleIndex& surface, const SphParams& params);
   void chooseTimeStep();
   void updateNeighbours();
-  void advect();
-  void afterCollision();
+  void forcesAndMotion();
+  void moveRange(long i0, long i1, StepChecks& checks, double& collideSeconds);
+  void afterCollision(long i, StepChecks& checks);
+  void checkStep(const StepChecks& checks);
   void measureAlignment();
   [[noreturn]] void diverged(const std::string& cause) const;
 
@@ -168,61 +184,108 @@ void SphSolver::Impl::updateNeighbours() {
   report.secondsNeighbours += secondsSince(t0);
 }
 
-// Advection x += v dt, then the checks before collision: NaN, a step longer than h, far
-// outside the box (maxima are exact: the reductions do not depend on the thread count).
-void SphSolver::Impl::advect() {
-  const long n = static_cast<long>(s.size());
+// One step's passes after the neighbour list, in one parallel region: the particles scaled
+// for the pair loops | eqs. (3), (5) and the explicit Euler update (3, 6) | XSPH, advection,
+// collision, eq. (4) and the checks. A barrier only where a pass reads what other threads
+// wrote in the one before (sph_internal.h, PairPass): three a step instead of one per loop,
+// so fewer waits (threads spin in them, and on a loaded machine one of them often waits for
+// a core). Every loop writes only its own particles' slots: nothing depends on the thread count.
+// Times: collision as thread 0 spent it, the forces the rest of the region.
+void SphSolver::Impl::forcesAndMotion() {
+  const long n = static_cast<long>(s.size()), chunks = (n + kPassChunk - 1) / kPassChunk;
+  const double dt = report.dt, c = report.soundSpeed, rho0 = params.rho0, eps = params.xsph;
+  drhoDt.resize(n);
+  accel.resize(n);
+  cosines.resize(n);
+  const PairPass p = preparePairs(s, neighbours, kernel, c, rho0, pairs);
+  PairWorkspace* forXsph = eps != 0.0 ? &pairs : nullptr;
+  StepChecks checks;
+  double collideSeconds = 0.0;
+  const auto t0 = Clock::now();
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (long b = 0; b < p.blocks; ++b) scaleBlock(s, p, pairs, b);
+#pragma omp for schedule(static)
+    for (long k = 0; k < chunks; ++k) {
+      const long i0 = k * kPassChunk, i1 = std::min(n, i0 + kPassChunk);
+      ratesRange(s, p, gravity, i0, i1, drhoDt, accel, pairs);
+      updateRange(s, dt, drhoDt, accel, c, rho0, forXsph, i0, i1);
+    }
+    StepChecks mine;
+    double mineSeconds = 0.0;
+#pragma omp for schedule(static) nowait
+    for (long k = 0; k < chunks; ++k) {
+      const long i0 = k * kPassChunk, i1 = std::min(n, i0 + kPassChunk);
+      xsphRange(s, p, eps, i0, i1, pairs);
+      moveRange(i0, i1, mine, mineSeconds);
+    }
+#pragma omp critical(hatch_sph_step_checks)
+    checks.merge(mine);
+    if (omp_get_thread_num() == 0) collideSeconds = mineSeconds;
+  }
+  pairs.weightsReady = false;
+  report.secondsCollision += collideSeconds;
+  report.secondsForces += secondsSince(t0) - collideSeconds;
+  checkStep(checks);
+}
+
+// Advection x += v dt of [i0, i1) and the checks before collision (NaN, speed, distance from
+// the box), then collision with the triangles (back on the surface, v_tan only) and the terms
+// after it. A range with a NaN is left there: the step throws (checkStep).
+void SphSolver::Impl::moveRange(long i0, long i1, StepChecks& checks, double& collideSeconds) {
   const double dt = report.dt, kInf = std::numeric_limits<double>::infinity();
-  double maxV2 = 0.0, maxOut2 = 0.0;
   long bad = 0;
-#pragma omp parallel for schedule(static) reduction(max : maxV2, maxOut2) reduction(+ : bad)
-  for (long i = 0; i < n; ++i) {
+  for (long i = i0; i < i1; ++i) {
     s.position[i] += dt * s.velocity[i];
     const double v2 = s.velocity[i].squaredNorm(), out2 = (s.position[i] - center).squaredNorm();
     if (!(v2 < kInf && out2 < kInf)) { ++bad; continue; }  // NaN or infinite (or overflowing: diverged too)
-    maxV2 = std::max(maxV2, v2);
-    maxOut2 = std::max(maxOut2, out2);
+    checks.maxV2 = std::max(checks.maxV2, v2);
+    checks.maxOut2 = std::max(checks.maxOut2, out2);
   }
-  if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite position or velocity");
-  if (std::sqrt(maxOut2) > diagonal) diverged("a particle left the bounding box by more than its half diagonal");
-  if (std::sqrt(maxV2) * dt > kernel.h()) diverged("a particle moved more than h in one step");
+  checks.badMotion += bad;
+  if (bad > 0) return;
+  const bool timed = omp_get_thread_num() == 0;
+  const auto t0 = timed ? Clock::now() : Clock::time_point();
+  collideRange(s, *tracker, i0, i1);
+  if (timed) collideSeconds += secondsSince(t0);
+  for (long i = i0; i < i1; ++i) afterCollision(i, checks);
 }
 
-// After collision, one pass: the density check, eq. (4) for the new densities, the
-// alignment with the projected gravity (measureAlignment's terms) and the motion since
-// the last neighbour build.
-void SphSolver::Impl::afterCollision() {
-  const long n = static_cast<long>(s.size());
-  const double c2 = report.soundSpeed * report.soundSpeed, rho0 = params.rho0, invRho0 = 1.0 / rho0;
-  const double gMag = gravity.norm(), vTiny = 1e-9 * gMag * report.dt;
-  const bool align = gMag > 0.0 && n > 0, tracked = builtAt.size() == static_cast<size_t>(n);
-  cosines.resize(n);
-  double lo = 1.0, hi = 1.0, far2 = 0.0;
-  long bad = 0;
-#pragma omp parallel for schedule(static) reduction(min : lo) reduction(max : hi, far2) reduction(+ : bad)
-  for (long i = 0; i < n; ++i) {
-    s.pressure[i] = pressureOf(s.density[i], c2, rho0);  // eq. (4)
-    const double ratio = s.density[i] * invRho0;
-    if (std::isfinite(ratio)) {
-      lo = std::min(lo, ratio);
-      hi = std::max(hi, ratio);
-    } else {
-      ++bad;
-    }
-    if (tracked) far2 = std::max(far2, (s.position[i] - builtAt[i]).squaredNorm());
-    cosines[i] = 2.0;  // not counted
-    if (!align) continue;
-    const Vec3 gt = gravity - gravity.dot(s.normal[i]) * s.normal[i];
-    const double gn2 = gt.squaredNorm(), vn2 = s.velocity[i].squaredNorm();
-    if (gn2 > 0.01 * gMag * gMag && vn2 > vTiny * vTiny) cosines[i] = s.velocity[i].dot(gt) / std::sqrt(gn2 * vn2);
+// After collision: eq. (4) for the new density, the density check, the motion since the
+// last neighbour build and the alignment with the projected gravity (measureAlignment's terms).
+void SphSolver::Impl::afterCollision(long i, StepChecks& checks) {
+  const double c2 = report.soundSpeed * report.soundSpeed, rho0 = params.rho0;
+  s.pressure[i] = pressureOf(s.density[i], c2, rho0);  // eq. (4)
+  const double ratio = s.density[i] * (1.0 / rho0);
+  if (std::isfinite(ratio)) {
+    checks.lo = std::min(checks.lo, ratio);
+    checks.hi = std::max(checks.hi, ratio);
+  } else {
+    ++checks.badDensity;
   }
-  moved2 = far2;
-  if (bad > 0) diverged(std::to_string(bad) + " particles have a NaN or infinite density");
-  if (lo < 1.0 / 3.0 || hi > 3.0)
-    diverged("density ratio rho / rho0 reached [" + std::to_string(lo) + ", " + std::to_string(hi) +
+  if (builtAt.size() == s.size()) checks.far2 = std::max(checks.far2, (s.position[i] - builtAt[i]).squaredNorm());
+  cosines[i] = 2.0;  // not counted
+  const double gMag = gravity.norm(), vTiny = 1e-9 * gMag * report.dt;
+  if (!(gMag > 0.0)) return;
+  const Vec3 gt = gravity - gravity.dot(s.normal[i]) * s.normal[i];
+  const double gn2 = gt.squaredNorm(), vn2 = s.velocity[i].squaredNorm();
+  if (gn2 > 0.01 * gMag * gMag && vn2 > vTiny * vTiny) cosines[i] = s.velocity[i].dot(gt) / std::sqrt(gn2 * vn2);
+}
+
+// The step's checks, in the order the passes ran: motion before collision, density after.
+void SphSolver::Impl::checkStep(const StepChecks& c) {
+  if (c.badMotion > 0)
+    diverged(std::to_string(c.badMotion) + " particles have a NaN or infinite position or velocity");
+  if (std::sqrt(c.maxOut2) > diagonal) diverged("a particle left the bounding box by more than its half diagonal");
+  if (std::sqrt(c.maxV2) * report.dt > kernel.h()) diverged("a particle moved more than h in one step");
+  moved2 = c.far2;
+  if (c.badDensity > 0) diverged(std::to_string(c.badDensity) + " particles have a NaN or infinite density");
+  if (c.lo < 1.0 / 3.0 || c.hi > 3.0)
+    diverged("density ratio rho / rho0 reached [" + std::to_string(c.lo) + ", " + std::to_string(c.hi) +
              "], outside [1/3, 3]");
-  report.maxDensityError = std::max(hi - 1.0, 1.0 - lo);
-  if (align) measureAlignment();
+  report.maxDensityError = std::max(c.hi - 1.0, 1.0 - c.lo);
+  if (gravity.norm() > 0.0 && !s.position.empty()) measureAlignment();
 }
 
 // Mean cos(v_tan, g - (g.n) n) where both are non-negligible (cosines, from
@@ -250,24 +313,13 @@ SphSolver::~SphSolver() = default;
 void SphSolver::step() {
   Impl& m = *impl_;
   FluidState& s = m.s;
-  const double dt = m.report.dt;
   m.report.steps += 1;
   m.dirty = true;
   m.updateNeighbours();
   // Forces from the state at t (pressure from eq. 4 at the end of the last step):
-  // continuity (3), pressure (5) + gravity, explicit Euler updates (3, 6), then XSPH.
-  auto t0 = Clock::now();
-  const double c = m.report.soundSpeed, rho0 = m.params.rho0;
-  eulerRates(s, m.neighbours, m.kernel, m.gravity, c, rho0, m.drhoDt, m.accel, m.pairs);
-  eulerUpdate(s, dt, m.drhoDt, m.accel, c, rho0, m.params.xsph != 0.0, m.pairs);
-  xsphCorrection(s, m.neighbours, m.kernel, c, rho0, m.params.xsph, m.pairs);
-  m.advect();  // x += v dt, and the checks before collision
-  m.report.secondsForces += secondsSince(t0);
-  // Collision with the triangles: back on the surface, v_tan only.
-  t0 = Clock::now();
-  collide(s, *m.tracker);
-  m.report.secondsCollision += secondsSince(t0);
-  m.afterCollision();  // density check, eq. (4), alignment
+  // continuity (3), pressure (5) + gravity, explicit Euler updates (3, 6), XSPH, then
+  // x += v dt and collision with the triangles (paper section 4), eq. (4) and the checks.
+  m.forcesAndMotion();
   // Eq. (7) on the collided positions (the list is exact to within this step's motion).
   if (m.params.sphNormals) sphNormal(s, m.neighbours, m.kernel, m.sphNormals);
 }

@@ -10,14 +10,13 @@
 #include "core/big_buffer.h"
 #include "hatch/core/types.h"
 #include "hatch/sph/kernel.h"
+#include "pair_terms_api.h"
 
 namespace hatch {
 class SurfaceTracker;
 }  // namespace hatch::detail
 
 namespace hatch::detail {
-
-namespace pairs { struct PairLoops; }
 
 // Compressed neighbour lists: the neighbours of particle i (itself excluded, in
 // increasing index order) are index[offset[i] .. offset[i+1]).
@@ -85,11 +84,39 @@ struct PairWorkspace {  // (huge-page arrays: big_buffer.h)
   detail::BigVector<double> x, y, z;  // padded to whole blocks with massless particles
   detail::BigVector<double> ox, oy, oz;  // block origins
   detail::BigVector<float> px, py, pz, vx, vy, vz, vol, mass, pr, rho, nx, ny, nz;
+  detail::BigVector<float> ux, uy, uz, urho;  // v / c and rho / rho0 after the Euler update, for XSPH
+  std::vector<long> firstOf;  // per block, its first particle; then the particle count
   detail::BigVector<double> sums;
   detail::BigVector<float> weights;  // m_j W_ij per block entry and lane, from eulerRates for xsphCorrection
   bool weightsReady = false;   // weights hold this list's and these positions' values
-  bool velocitiesScaled = false;  // vx, vy, vz, rho hold the state's (eulerUpdate), for xsphCorrection
+  bool velocitiesScaled = false;  // ux, uy, uz, urho hold the state's (eulerUpdate), for xsphCorrection
 };
+
+// The force passes by parts, for a step in one parallel region (SphSolver::step): set up once
+// (preparePairs, serially), then scaleBlock for every pair block, ratesRange and updateRange,
+// xsphRange for ranges of particles, on any thread. Each pass reads what the one before wrote
+// for other particles, so the passes are separated by barriers; within one, any split of the
+// ranges gives the same bits. eulerRates, eulerUpdate and xsphCorrection below are the same
+// passes, one call each.
+inline constexpr long kPassChunk = 128;  // particles per range of the force passes
+struct PairPass {
+  pairs::PairSources rates, xsph;  // the sources of each pass (XSPH: the updated velocities)
+  const pairs::PairLoops* loops = nullptr;
+  int kernel = pairs::kM5;
+  double h = 1, c = 1, rho0 = 1, divScale = 0, pressureScale = 0, xsphScale = 0;
+  long blocks = 0;  // pair blocks
+};
+PairPass preparePairs(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, double c, double rho0,
+                      PairWorkspace& ws, const pairs::PairLoops* loops = nullptr);
+void scaleBlock(const FluidState& s, const PairPass& p, PairWorkspace& ws, long block);
+// Eqs. (3) and (5) plus gravity for particles [i0, i1) (eulerRates).
+void ratesRange(const FluidState& s, const PairPass& p, const Vec3& gravity, long i0, long i1,
+                std::vector<double>& drhoDt, std::vector<Vec3>& accel, PairWorkspace& ws);
+// The explicit Euler update of [i0, i1) (eulerUpdate), scaling into `forXsph` unless nullptr.
+void updateRange(FluidState& s, double dt, const std::vector<double>& drhoDt, const std::vector<Vec3>& accel,
+                 double c, double rho0, PairWorkspace* forXsph, long i0, long i1);
+// XSPH with epsilon `eps` for [i0, i1) (xsphCorrection after updateRange with forXsph).
+void xsphRange(FluidState& s, const PairPass& p, double eps, long i0, long i1, PairWorkspace& ws);
 
 // Eq. (3) into drhoDt and eq. (5) plus gravity into accel, from the state at time t
 // (c: the sound speed, velocities are scaled by it); leaves the scaled positions in `ws`
@@ -115,6 +142,8 @@ void xsphCorrection(FluidState& s, const NeighbourList& nb, const Kernel& kernel
 // v - (v.n_T) n_T. A degenerate triangle (zero normal) keeps the previous normal.
 // `surface` has one slot per particle.
 void collide(FluidState& s, SurfaceTracker& surface);
+// The same for particles [i0, i1) (s.normal and s.triangle already sized).
+void collideRange(FluidState& s, SurfaceTracker& surface, long i0, long i1);
 
 // Eq. (7): n_i = sum_j grad_i W(x_ij) m_j / rho_j (full 3D gradient, 1/length).
 void sphNormal(const FluidState& s, const NeighbourList& nb, const Kernel& kernel, std::vector<Vec3>& out);
