@@ -255,6 +255,14 @@ Scan scanObj(const std::string& path, std::string_view bytes) {
   if (std::find(fallBack.begin(), fallBack.end(), 1) != fallBack.end()) return scanObjSequential(path, bytes);
   Scan scan;
   for (const Scan& p : part) {
+    auto joinRuns = [&](std::vector<Scan::NamedRun>& runs, const std::vector<Scan::NamedRun>& pieceRuns) {
+      for (const Scan::NamedRun& run : pieceRuns) runs.push_back({scan.faces + run.firstFace, run.name});
+    };
+    joinRuns(scan.materialRuns, p.materialRuns);
+    joinRuns(scan.groupRuns, p.groupRuns);
+    joinRuns(scan.objectRuns, p.objectRuns);
+    scan.materialLibraries.insert(scan.materialLibraries.end(), p.materialLibraries.begin(),
+                                  p.materialLibraries.end());
     scan.positions.insert(scan.positions.end(), p.positions.begin(), p.positions.end());
     for (size_t start : p.faceStart) scan.faceStart.push_back(scan.corners.size() + start);
     scan.corners.insert(scan.corners.end(), p.corners.begin(), p.corners.end());

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cstring>
 
 #include "hatch/mesh/load.h"
@@ -63,6 +65,40 @@ TEST(MeshParts, ObjMaterialsGroupsAndColours) {
   const TriangleSoup o = load(dir + "/o.obj", PartsBy::Group);
   EXPECT_EQ(names(o), (std::vector<std::string>{"a", "b"}));
   EXPECT_EQ(o.triangleParts, (std::vector<int>{0, 0, 1, 1}));
+}
+
+// A file of a megabyte and more is scanned in pieces, one per thread: its materials,
+// groups and objects are the same with one thread and two.
+TEST(MeshParts, LargeObjHasTheSamePartsWithOneAndTwoThreads) {
+  const std::string dir = test::tempDir("mesh-parts-large");
+  writeText(dir + "/m.mtl", "newmtl wood\nKd 0.5 0.25 0\nnewmtl metal\nKd 0.1 0.1 0.1\n");
+  std::string obj = "mtllib m.mtl\n";
+  const int quads = 40000;  // strips of two triangles, about 1.9 MB
+  for (int k = 0; k <= quads; ++k) obj += "v " + std::to_string(k) + " 0 0\nv " + std::to_string(k) + " 1 0.5\n";
+  for (int k = 0; k < quads; ++k) {
+    if (k % 9000 == 0) obj += k % 18000 == 0 ? "o part" + std::to_string(k) + "\nusemtl wood\n" : "usemtl metal\n";
+    if (k % 7000 == 0) obj += "g strip" + std::to_string(k / 7000) + "\n";
+    const int a = 2 * k + 1;
+    obj += "f " + std::to_string(a) + " " + std::to_string(a + 2) + " " + std::to_string(a + 3) + "\nf " +
+           std::to_string(a) + " " + std::to_string(a + 3) + " " + std::to_string(a + 1) + "\n";
+  }
+  ASSERT_GT(obj.size(), size_t(1) << 20);
+  writeText(dir + "/m.obj", obj);
+  for (PartsBy by : {PartsBy::Material, PartsBy::Group, PartsBy::Color}) {
+    omp_set_num_threads(1);
+    const TriangleSoup one = load(dir + "/m.obj", by);
+    omp_set_num_threads(2);
+    const TriangleSoup two = load(dir + "/m.obj", by);
+    EXPECT_EQ(names(one), names(two));
+    EXPECT_EQ(one.triangleParts, two.triangleParts);
+    EXPECT_GE(one.parts.size(), 2u);
+  }
+  omp_set_num_threads(omp_get_num_procs());
+  // The groups by name, in file order, each over its 7000 quads.
+  const TriangleSoup g = load(dir + "/m.obj", PartsBy::Group);
+  ASSERT_EQ(names(g).size(), 6u);
+  EXPECT_EQ(names(g).back(), "strip5");
+  EXPECT_EQ(g.triangleParts[2 * 7000 * 3], 3);
 }
 
 TEST(MeshParts, DroppedFacesTakeTheirPartsWithThemAndOthersKeepTheirs) {
