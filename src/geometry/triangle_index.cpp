@@ -59,24 +59,43 @@ struct Node {
   int count = 0;
 };
 
+// A triangle during the build: its box (its centroid is the box's centre, recomputed
+// where needed: the same bits every time, in less memory to stream per level).
 struct BuildItem {
   Box box;
-  Vec3 centroid;
   int triangle;
+  double centroid(int axis) const { return 0.5 * (box.lo[axis] + box.hi[axis]); }
+  Vec3 centroid() const { return 0.5 * (box.lo + box.hi); }
 };
 
-// A subtree's nodes and leaf triangles, in depth-first order, indices relative to itself.
+// items[begin, end) with the bounds of their boxes and of their centroids.
+struct Range {
+  int begin = 0, end = 0;
+  Box box, cbox;
+  int size() const { return end - begin; }
+};
+
+// Range [begin, end) of `items`, its bounds measured.
+Range measuredRange(const std::vector<BuildItem>& items, int begin, int end) {
+  Range r{begin, end, {}, {}};
+  for (int i = begin; i < end; ++i) {
+    r.box.grow(items[i].box);
+    r.cbox.grow(items[i].centroid());
+  }
+  return r;
+}
+
+// A subtree's nodes in depth-first order, inner nodes' children relative to itself. A
+// leaf's triangles are its range of the build's items, whose order is the leaf order.
 struct Subtree {
   std::vector<Node> nodes;
-  std::vector<int> leafIds;
   // Appends `sub` and returns the index of its root here.
   int append(const Subtree& sub) {
-    const int nodeBase = static_cast<int>(nodes.size()), leafBase = static_cast<int>(leafIds.size());
+    const int nodeBase = static_cast<int>(nodes.size());
     for (Node node : sub.nodes) {
-      node.first += node.count == 0 ? nodeBase : leafBase;
+      if (node.count == 0) node.first += nodeBase;
       nodes.push_back(node);
     }
-    leafIds.insert(leafIds.end(), sub.leafIds.begin(), sub.leafIds.end());
     return nodeBase;
   }
 };
@@ -108,11 +127,15 @@ struct TriangleIndex::Impl {
   std::vector<Vec3> leafNormal;  // normal(t) in leaf order (also SurfacePoint::normal)
   double sceneScale = 0.0;                    // max |coordinate| + box diagonal
 
+  // The build's items and a scratch array of the same size (disjoint ranges per subtree).
+  struct Build {
+    std::vector<BuildItem> items, scratch;
+  };
   void build(std::vector<BuildItem>& items);
-  int buildNode(std::vector<BuildItem>& items, int begin, int end, int depth, Subtree& out) const;
-  int splitAt(std::vector<BuildItem>& items, int begin, int end, int depth, const Box& cbox) const;
+  int buildNode(Build& b, const Range& range, int depth, Subtree& out) const;
+  void splitAt(Build& b, const Range& range, int depth, Range& left, Range& right) const;
   void fillLeaves();
-  int splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const;
+  bool splitSah(Build& b, const Range& range, Range& left, Range& right) const;
   std::vector<int> slotOf;      // per input triangle: its place in leaf order (leafTris, leafPlane)
 
   template <class Visit>
@@ -151,24 +174,27 @@ Vec3 pruningNormal(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-// Binned SAH along the widest centroid axis; returns the split position in
-// [begin, end] after partitioning, or -1 if no bin boundary separates the items.
-int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int end, const Box& cbox) const {
-  const Vec3 ext = cbox.hi - cbox.lo;
+// Binned SAH along the widest centroid axis: partitions the range (stably, through the
+// scratch array) into `left` and `right`, their bounds from the bins' (min and max are
+// exact, so they equal a pass over the items); false if no bin boundary separates them.
+bool TriangleIndex::Impl::splitSah(Build& b, const Range& range, Range& left, Range& right) const {
+  const Vec3 ext = range.cbox.hi - range.cbox.lo;
   int axis = 0;
   if (ext.y() > ext[axis]) axis = 1;
   if (ext.z() > ext[axis]) axis = 2;
-  if (!(ext[axis] > 0.0)) return -1;
-  const double lo = cbox.lo[axis], scale = kBins / ext[axis];
+  if (!(ext[axis] > 0.0)) return false;
+  const double lo = range.cbox.lo[axis], scale = kBins / ext[axis];
   auto binOf = [&](const BuildItem& it) {
-    return std::min(kBins - 1, static_cast<int>((it.centroid[axis] - lo) * scale));
+    return std::min(kBins - 1, static_cast<int>((it.centroid(axis) - lo) * scale));
   };
-  std::array<Box, kBins> boxes;
+  std::array<Box, kBins> boxes, cboxes;
   std::array<int, kBins> counts{};
-  for (int i = begin; i < end; ++i) {
-    const int b = binOf(items[i]);
-    boxes[b].grow(items[i].box);
-    ++counts[b];
+  for (int i = range.begin; i < range.end; ++i) {
+    const BuildItem& it = b.items[i];
+    const int k = binOf(it);
+    boxes[k].grow(it.box);
+    cboxes[k].grow(it.centroid());
+    ++counts[k];
   }
   // Sweep: cost of splitting after bin k = A_left * N_left + A_right * N_right.
   std::array<double, kBins> leftCost{};
@@ -187,85 +213,99 @@ int TriangleIndex::Impl::splitSah(std::vector<BuildItem>& items, int begin, int 
     acc.grow(boxes[k]);
     n += counts[k];
     const double cost = leftCost[k - 1] + acc.halfArea() * n;
-    if (n < end - begin && n > 0 && cost < bestCost) {
+    if (n < range.size() && n > 0 && cost < bestCost) {
       bestCost = cost;
       bestBin = k;
     }
   }
-  if (bestBin < 0) return -1;
-  auto mid = std::stable_partition(items.begin() + begin, items.begin() + end,
-                                   [&](const BuildItem& it) { return binOf(it) < bestBin; });
-  return static_cast<int>(mid - items.begin());
+  if (bestBin < 0) return false;
+  // Stable partition: the left items move forward in place, the right ones wait in the scratch.
+  int w = range.begin, r = range.begin;
+  for (int i = range.begin; i < range.end; ++i) {
+    const BuildItem& it = b.items[i];
+    if (binOf(it) < bestBin)
+      b.items[w++] = it;
+    else
+      b.scratch[r++] = it;
+  }
+  std::copy(b.scratch.begin() + range.begin, b.scratch.begin() + r, b.items.begin() + w);
+  left = Range{range.begin, w, {}, {}};
+  right = Range{w, range.end, {}, {}};
+  for (int k = 0; k < kBins; ++k) {
+    Range& side = k < bestBin ? left : right;
+    side.box.grow(boxes[k]);
+    side.cbox.grow(cboxes[k]);
+  }
+  return true;
 }
 
-// Builds items[begin, end) into `out` (appended); returns its root's index in `out`.
-int TriangleIndex::Impl::buildNode(std::vector<BuildItem>& items, int begin, int end, int depth, Subtree& out) const {
+// Builds the range into `out` (appended); returns its root's index in `out`.
+int TriangleIndex::Impl::buildNode(Build& b, const Range& range, int depth, Subtree& out) const {
   const int index = static_cast<int>(out.nodes.size());
   out.nodes.emplace_back();
-  Box box, cbox;
-  for (int i = begin; i < end; ++i) {
-    box.grow(items[i].box);
-    cbox.grow(items[i].centroid);
-  }
   for (int k = 0; k < 3; ++k) {
-    out.nodes[index].lo[k] = box.lo[k];
-    out.nodes[index].hi[k] = box.hi[k];
+    out.nodes[index].lo[k] = range.box.lo[k];
+    out.nodes[index].hi[k] = range.box.hi[k];
   }
-  const int count = end - begin;
+  const int count = range.size();
   if (count <= kLeafSize) {
-    out.nodes[index].first = static_cast<int>(out.leafIds.size());
+    out.nodes[index].first = range.begin;
     out.nodes[index].count = count;
-    for (int i = begin; i < end; ++i) out.leafIds.push_back(items[i].triangle);
     return index;
   }
-  const int mid = splitAt(items, begin, end, depth, cbox);
-  int right;
+  Range left, right;
+  splitAt(b, range, depth, left, right);
+  int rightRoot;
   if (depth < kParallelDepth && count >= kParallelItems) {
-    Subtree left, rightTree;
+    Subtree leftTree, rightTree;
 #pragma omp task default(shared)
-    buildNode(items, begin, mid, depth + 1, left);
-    buildNode(items, mid, end, depth + 1, rightTree);
+    buildNode(b, left, depth + 1, leftTree);
+    buildNode(b, right, depth + 1, rightTree);
 #pragma omp taskwait
-    out.append(left);
-    right = out.append(rightTree);
+    out.append(leftTree);
+    rightRoot = out.append(rightTree);
   } else {
-    buildNode(items, begin, mid, depth + 1, out);
-    right = buildNode(items, mid, end, depth + 1, out);
+    buildNode(b, left, depth + 1, out);
+    rightRoot = buildNode(b, right, depth + 1, out);
   }
-  out.nodes[index].first = right;
+  out.nodes[index].first = rightRoot;
   out.nodes[index].count = 0;
   return index;
 }
 
 // SAH split, or the object median along the widest centroid axis where SAH finds none
 // (index order breaks ties: deterministic).
-int TriangleIndex::Impl::splitAt(std::vector<BuildItem>& items, int begin, int end, int depth, const Box& cbox) const {
-  int mid = depth < kMaxSahDepth ? splitSah(items, begin, end, cbox) : -1;
-  if (mid > begin && mid < end) return mid;
-  const Vec3 ext = cbox.hi - cbox.lo;
+void TriangleIndex::Impl::splitAt(Build& b, const Range& range, int depth, Range& left, Range& right) const {
+  if (depth < kMaxSahDepth && splitSah(b, range, left, right)) return;
+  const Vec3 ext = range.cbox.hi - range.cbox.lo;
   int axis = 0;
   if (ext.y() > ext[axis]) axis = 1;
   if (ext.z() > ext[axis]) axis = 2;
-  mid = begin + (end - begin) / 2;
-  std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
+  const int mid = range.begin + range.size() / 2;
+  std::nth_element(b.items.begin() + range.begin, b.items.begin() + mid, b.items.begin() + range.end,
                    [axis](const BuildItem& x, const BuildItem& y) {
-                     return x.centroid[axis] < y.centroid[axis] ||
-                            (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
+                     const double cx = x.centroid(axis), cy = y.centroid(axis);
+                     return cx < cy || (cx == cy && x.triangle < y.triangle);
                    });
-  return mid;
+  left = measuredRange(b.items, range.begin, mid);
+  right = measuredRange(b.items, mid, range.end);
 }
 
 void TriangleIndex::Impl::build(std::vector<BuildItem>& items) {
   Subtree tree;
   tree.nodes.reserve(2 * items.size() / kLeafSize + 2);
-  tree.leafIds.reserve(items.size());
-  if (!items.empty()) {
+  const int n = static_cast<int>(items.size());
+  Build b{std::move(items), {}};
+  if (n > 0) {
+    b.scratch.resize(n);
+    const Range all = measuredRange(b.items, 0, n);
 #pragma omp parallel
 #pragma omp single
-    buildNode(items, 0, static_cast<int>(items.size()), 0, tree);
+    buildNode(b, all, 0, tree);
   }
   nodes = std::move(tree.nodes);
-  leafIds = std::move(tree.leafIds);
+  leafIds.resize(n);
+  for (int i = 0; i < n; ++i) leafIds[i] = b.items[i].triangle;
   fillLeaves();
   corners = std::vector<Vec3>();  // leafTris holds them now
 }
@@ -450,7 +490,7 @@ TriangleIndex::TriangleIndex(const TriangleSoup& soup) : impl_(std::make_unique<
       impl_->corners[3 * static_cast<size_t>(t) + k] = p;
       b.grow(p);
     }
-    items[t] = {b, 0.5 * (b.lo + b.hi), t};
+    items[t] = {b, t};
   }
   Box all;
   for (const BuildItem& it : items) all.grow(it.box);
