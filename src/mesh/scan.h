@@ -91,6 +91,10 @@ bool parseInt(std::string_view token, long long& value);
 void checkCoordinate(const std::string& path, double value, std::string_view token, size_t vertex,
                      long line, std::int64_t offset = -1);
 
+// The offset of the first byte of `bytes` that is a NUL or another control character
+// than \t \n \v \f \r; npos if none.
+size_t firstBinaryByte(std::string_view bytes);
+
 // Throws "not a text <format> file (binary data at byte N)" if `bytes` holds a
 // NUL or another control character than \t \n \v \f \r.
 void requireText(const std::string& path, std::string_view bytes, const char* format);

@@ -72,12 +72,26 @@ void checkCoordinate(const std::string& path, double value, std::string_view tok
             line, offset);
 }
 
-void requireText(const std::string& path, std::string_view bytes, const char* format) {
-  for (size_t i = 0; i < bytes.size(); ++i) {
-    unsigned char c = static_cast<unsigned char>(bytes[i]);
-    if (c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r')
-      failInput(path, std::string("not a text ") + format + " file (binary data)", 0, static_cast<std::int64_t>(i));
+// Blocks are tested without an early exit (a loop the compiler vectorises), then the
+// flagged block byte by byte.
+size_t firstBinaryByte(std::string_view bytes) {
+  constexpr size_t kBlock = 4096;
+  auto binary = [](unsigned char c) { return c < '\t' || (c > '\r' && c < 0x20); };  // \t \n \v \f \r: 9-13
+  for (size_t begin = 0; begin < bytes.size(); begin += kBlock) {
+    const size_t end = std::min(bytes.size(), begin + kBlock);
+    unsigned any = 0;
+    for (size_t i = begin; i < end; ++i) any |= binary(static_cast<unsigned char>(bytes[i]));
+    if (any)
+      for (size_t i = begin; i < end; ++i)
+        if (binary(static_cast<unsigned char>(bytes[i]))) return i;
   }
+  return std::string_view::npos;
+}
+
+void requireText(const std::string& path, std::string_view bytes, const char* format) {
+  const size_t i = firstBinaryByte(bytes);
+  if (i != std::string_view::npos)
+    failInput(path, std::string("not a text ") + format + " file (binary data)", 0, static_cast<std::int64_t>(i));
 }
 
 namespace {
@@ -221,12 +235,6 @@ std::vector<std::string_view> linePieces(std::string_view bytes, int count) {
   return pieces;
 }
 
-bool isBinary(std::string_view bytes) {
-  return std::any_of(bytes.begin(), bytes.end(), [](char ch) {
-    const unsigned char c = static_cast<unsigned char>(ch);
-    return c < 0x20 && c != '\t' && c != '\n' && c != '\v' && c != '\f' && c != '\r';
-  });
-}
 
 }  // namespace
 
@@ -244,7 +252,7 @@ Scan scanObj(const std::string& path, std::string_view bytes) {
 #pragma omp parallel for schedule(static, 1)
   for (int k = 0; k < np; ++k) {
     std::vector<PendingIndex> forward;
-    bool relative = false, failed = isBinary(pieces[k]);
+    bool relative = false, failed = firstBinaryByte(pieces[k]) != std::string_view::npos;
     try {
       if (!failed) scanObjLines(path, pieces[k], part[k], forward, relative);
     } catch (const Error&) {
