@@ -109,9 +109,7 @@ class TriangleSet {
   explicit TriangleSet(size_t capacity) : table_(detail::tableSize(capacity), -1) {}
   // Inserts `key` (sorted), the triangle at kept.size(); false if an equal one is there.
   bool insert(const Tri& key, const std::vector<Tri>& sortedKept) {
-    const std::uint64_t h = detail::hash3(static_cast<std::uint32_t>(key[0]), static_cast<std::uint32_t>(key[1]),
-                                          static_cast<std::uint32_t>(key[2]));
-    for (size_t slot = h & (table_.size() - 1);; slot = (slot + 1) & (table_.size() - 1)) {
+    for (size_t slot = firstSlot(key);; slot = (slot + 1) & (table_.size() - 1)) {
       int& v = table_[slot];
       if (v < 0) {
         v = static_cast<int>(sortedKept.size());
@@ -120,10 +118,29 @@ class TriangleSet {
       if (sortedKept[v] == key) return false;
     }
   }
+  // Starts loading the slot where `key` (sorted) is looked up first: the table is far
+  // larger than the caches, so a lookup is a cache miss unless asked for ahead.
+  void prefetch(const Tri& key) const { __builtin_prefetch(&table_[firstSlot(key)]); }
 
  private:
+  size_t firstSlot(const Tri& key) const {
+    const std::uint64_t h = detail::hash3(static_cast<std::uint32_t>(key[0]), static_cast<std::uint32_t>(key[1]),
+                                          static_cast<std::uint32_t>(key[2]));
+    return h & (table_.size() - 1);
+  }
   std::vector<int> table_;
 };
+
+Tri sortedTriple(const Tri& t) {
+  Tri key = t;
+  if (key[0] > key[1]) std::swap(key[0], key[1]);
+  if (key[1] > key[2]) std::swap(key[1], key[2]);
+  if (key[0] > key[1]) std::swap(key[0], key[1]);
+  return key;
+}
+
+// Faces this far ahead have their first table slot prefetched.
+constexpr size_t kPrefetchFaces = 16;
 
 // Triangulates the scan's faces and keeps each triangle that is not degenerate and
 // (with `dropDuplicates`) not a repeat of an earlier one (same three indices, any order).
@@ -138,6 +155,10 @@ std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, L
   // open-addressing table never fills (a full one loops forever).
   TriangleSet seen(dropDuplicates ? scan.corners.size() : 0);
   for (size_t f = 0; f < scan.faces; ++f) {
+    if (dropDuplicates && f + kPrefetchFaces < scan.faces) {
+      const std::span<const int> ahead = scan.face(f + kPrefetchFaces);
+      if (ahead.size() == 3) seen.prefetch(sortedTriple({ahead[0], ahead[1], ahead[2]}));
+    }
     const std::span<const int> face = scan.face(f);
     tris.clear();
     if (face.size() == 3) {  // a triangle as it is; a repeated index makes it degenerate
@@ -154,10 +175,7 @@ std::vector<Tri> buildTriangles(const detail::Scan& scan, bool dropDuplicates, L
         ++r.degenerateDropped;
         continue;
       }
-      Tri key = t;
-      if (key[0] > key[1]) std::swap(key[0], key[1]);
-      if (key[1] > key[2]) std::swap(key[1], key[2]);
-      if (key[0] > key[1]) std::swap(key[0], key[1]);
+      const Tri key = sortedTriple(t);
       if (dropDuplicates) {
         if (!seen.insert(key, sortedKept)) {
           ++r.duplicateDropped;
