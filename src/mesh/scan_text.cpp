@@ -172,12 +172,91 @@ struct PendingIndex {
   long line;
 };
 
+// The two lines that make up nearly every OBJ file, "v x y z" and "f i j k ..." with
+// plain positive indices (optionally "i/t", "i//n", "i/t/n"), read in place without
+// splitting into tokens. Anything else (a comment, a sign, a w coordinate, a relative
+// or malformed index, a value out of float range) returns false with `scan` unchanged,
+// and the line takes the general path, which reads it the same way or reports it.
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+const char* skipBlanks(const char* s, const char* end) {
+  while (s < end && isBlank(*s)) ++s;
+  return s;
+}
+
+bool plainVertex(std::string_view line, Scan& scan) {
+  const char *s = line.data() + 1, *end = line.data() + line.size();
+  Vec3 p;
+  for (int k = 0; k < 3; ++k) {
+    s = skipBlanks(s, end);
+    double value;
+    const auto [ptr, ec] = fast_float::from_chars(s, end, value);
+    if (ec != std::errc() || ptr == s || (ptr < end && !isBlank(*ptr))) return false;
+    if (!(std::isfinite(value) && std::abs(value) <= FLT_MAX)) return false;
+    p[k] = value;
+    s = ptr;
+  }
+  if (skipBlanks(s, end) != end) return false;
+  scan.positions.push_back(p);
+  ++scan.vertices;
+  return true;
+}
+
+// One corner at s: the vertex index, then up to two "/" parts of digits or none.
+const char* plainCorner(const char* s, const char* end, long long& index) {
+  if (s == end || !isDigit(*s)) return nullptr;
+  const auto [ptr, ec] = std::from_chars(s, end, index);
+  if (ec != std::errc() || index == 0) return nullptr;
+  s = ptr;
+  for (int part = 1; s < end && *s == '/'; ++part) {
+    if (part > 2) return nullptr;
+    ++s;
+    long long other;
+    if (s < end && isDigit(*s)) {
+      const auto [next, err] = std::from_chars(s, end, other);
+      if (err != std::errc()) return nullptr;
+      s = next;
+    }
+  }
+  return s == end || isBlank(*s) ? s : nullptr;
+}
+
+bool plainFace(std::string_view line, Scan& scan, std::vector<PendingIndex>& forward, long ln) {
+  const char *s = line.data() + 1, *end = line.data() + line.size();
+  const size_t first = scan.corners.size(), pending = forward.size();
+  const long long n = static_cast<long long>(scan.vertices);
+  for (s = skipBlanks(s, end); s < end; s = skipBlanks(s, end)) {
+    long long index;
+    s = plainCorner(s, end, index);
+    if (!s) {
+      scan.corners.resize(first);
+      forward.resize(pending);
+      return false;
+    }
+    if (index > n) forward.push_back({index, scan.faces, ln});
+    scan.corners.push_back(static_cast<int>(std::min<long long>(index - 1, INT32_MAX)));
+  }
+  if (scan.corners.size() == first) return false;
+  scan.faceStart.push_back(first);
+  ++scan.faces;
+  return true;
+}
+
+bool plainLine(std::string_view line, Scan& scan, std::vector<PendingIndex>& forward, long ln) {
+  if (line.size() < 2 || !isBlank(line[1])) return false;
+  if (line[0] == 'v') return plainVertex(line, scan);
+  if (line[0] == 'f') return plainFace(line, scan, forward, ln);
+  return false;
+}
+
 void scanObjLines(const std::string& path, std::string_view bytes, Scan& scan, std::vector<PendingIndex>& forward,
                   bool& relative) {
   LineReader reader(bytes);
   std::string_view line;
   std::vector<std::string_view> tokens;
   while (reader.next(line)) {
+    if (plainLine(line, scan, forward, reader.lineNumber())) continue;
     splitTokens(stripComment(line), tokens);
     if (tokens.empty()) continue;
     const long ln = reader.lineNumber();
