@@ -214,13 +214,15 @@ TEST(Batch, BadUsageIsFoundBeforeAnyWork) {
   }
 }
 
-// Runs hatch INPUT -o DIR/out/ ARGS, interrupts it after `seconds`; every drawing
+// Runs hatch INPUT -o DIR/out/ ARGS and interrupts it as soon as its first drawing is
+// written (a finished file: temporaries are dot files), or after 60 s; every drawing
 // written is recorded as ok in the report, nothing else is left in the output folder.
+// `views` must be far more than a fast machine finishes in the moment that takes.
 void expectInterruptRecordsWhatFinished(const std::string& dir, const std::string& input, const std::string& args,
-                                        int seconds, int views) {
+                                        int views) {
   std::string cmd = std::string("(") + HATCH_BINARY + " " + input + " -o " + dir + "/out/ " + args + " --report " +
-                    dir + "/report.json 2>" + dir + "/err.txt & pid=$!; sleep " +
-                    std::to_string(seconds) + "; kill -INT $pid; wait $pid; echo $? >" +
+                    dir + "/report.json 2>" + dir + "/err.txt & pid=$!; i=0; while [ $i -lt 1200 ] && ! ls " + dir +
+                    "/out/*.svg >/dev/null 2>&1; do sleep 0.05; i=$((i+1)); done; kill -INT $pid; wait $pid; echo $? >" +
                     dir + "/code.txt)";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   EXPECT_EQ(std::stoi(slurp(dir + "/code.txt")), 130) << slurp(dir + "/err.txt");
@@ -229,6 +231,7 @@ void expectInterruptRecordsWhatFinished(const std::string& dir, const std::strin
   EXPECT_EQ(report.front(), '[');
   EXPECT_EQ(report.substr(report.size() - 2), "]\n");
   int ok = count(report, "\"status\": \"ok\"");
+  EXPECT_GE(ok, 1);
   EXPECT_LT(ok, views);
   int svgs = 0;
   for (auto& e : fs::directory_iterator(dir + "/out")) {
@@ -245,13 +248,13 @@ TEST(Batch, AnInterruptedBatchRecordsWhatFinishedAndLeavesNoPartialFile) {
   std::string dir = test::tempDir("batch");
   fs::create_directories(dir + "/in");
   for (const char* n : {"a", "b", "c", "d", "e", "f"}) fs::copy_file(test::dataPath("spot.obj"), dir + "/in/" + n + ".obj");
-  expectInterruptRecordsWhatFinished(dir, dir + "/in", "-j 1 --steps 60", 4, 6);
+  expectInterruptRecordsWhatFinished(dir, dir + "/in", "-j 1 --steps 60", 6);
 }
 
 TEST(Batch, AnInterruptedTurntableRecordsEveryViewWrittenSideBySide) {
   std::string dir = test::tempDir("batch");
-  expectInterruptRecordsWhatFinished(dir, test::dataPath("torus.obj"), "--turntable 40 -j 2 --particles 800 --steps 5",
-                                     10, 40);
+  expectInterruptRecordsWhatFinished(dir, test::dataPath("torus.obj"), "--turntable 120 -j 2 --particles 800 --steps 5",
+                                     120);
 }
 
 }  // namespace
