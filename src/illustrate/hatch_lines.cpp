@@ -47,6 +47,16 @@ constexpr double kDensestSpacing = 2.0;
 constexpr double kSeenBlurMm = 1.0;
 // PageInk cell, mm: a few cells per blur sigma.
 constexpr double kInkCellMm = 0.5;
+// The first family's spacing measured on the page (LineHatcher::probeFamily): the strips
+// its probe's lines stand for are seen at this blur, mm (wider than the light tones' d_sep,
+// so the strips' coverage reads as their spacing, not as the lines), and the measured gain
+// is kept within these bounds of kSpacingGain (where few lines were drawn, as at the edges
+// of the drawn region, the measure says little).
+constexpr double kStripBlurMm = 2.0;
+constexpr double kMeasuredRatioMin = 0.85, kMeasuredRatioMax = 1.5;
+// The probe's step, in the lines' steps.
+constexpr double kProbeStepRatio = 4.0;
+constexpr double kProbeSpacingRatio = 2.0;
 // Scan lattice marks (trySeed): no cosine seen yet; no surface seen (no family draws there).
 constexpr float kUnseen = -1.0f;
 constexpr float kNoSurface = 2.0f;
@@ -109,6 +119,8 @@ class LineHatcher {
   bool trySeed(const Vec2& xy, const Pass& pass, float* seen = nullptr);
   void seedBeside(const std::vector<LineSample>& line, const Pass& pass);
   void runPass(const Pass& pass);
+  void probeFamily(const Pass& pass);
+  double gainAt(const Pass& pass, const Vec2& xy) const;
   void emit(const std::vector<LineSample>& line, const Pass& pass);
 
   const IllustrationContext& ctx_;
@@ -117,8 +129,12 @@ class LineHatcher {
   NormalBound bound_;
   Vec3 light_ = Vec3::Zero();  // unit, toward the scene (params.light)
   PageInk ink_;            // the ink of the families drawn so far, seen from afar
+  PageInk strip_;          // the first family's probe: its lines' strips (d_sep wide), seen from afar
+  bool probing_ = false;   // the first family's probe is being drawn
+  bool measured_ = false;  // strip_ holds the probe's measure
   int mapFamilies_ = 0;    // the families the tone map draws at its darkest level
   std::vector<float> scanLight_;  // the later families' scan lattice: tone cosine seen (runPass)
+  double finest_ = 1.0;    // the grids' cell, drawing units
   double step_ = 1.0;      // drawing units per step
   double maxModelStep_ = 1.0;
   double maxArc_ = 1.0;
@@ -132,12 +148,13 @@ class LineHatcher {
 
 LineHatcher::LineHatcher(const IllustrationContext& ctx, Illustration& out)
     : ctx_(ctx), out_(out), bound_(ctx.field, kBoundCell * particleSpacing(ctx)),
-      ink_(ctx.camera.width, ctx.camera.height, ctx.mm(kInkCellMm), ctx.mm(kSeenBlurMm), ctx.depth) {
+      ink_(ctx.camera.width, ctx.camera.height, ctx.mm(kInkCellMm), ctx.mm(kSeenBlurMm), ctx.depth),
+      strip_(ctx.camera.width, ctx.camera.height, ctx.mm(kInkCellMm), ctx.mm(kStripBlurMm), ctx.depth) {
   const IllustrationParams& p = ctx.params;
   if (p.light) light_ = p.light->normalized();
-  const double finest = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
-  for (int g = 0; g < 4; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest);
-  step_ = std::max(1e-6, std::min(ctx.mm(kLineStepMm), 0.5 * finest));
+  finest_ = std::min({ctx.mm(p.spacing) * 0.5, ctx.mm(p.crossSpacing)});
+  for (int g = 0; g < 4; ++g) grids_.emplace_back(ctx.camera.width, ctx.camera.height, finest_);
+  step_ = std::max(1e-6, std::min(ctx.mm(kLineStepMm), 0.5 * finest_));
   maxModelStep_ = 0.5 * particleSpacing(ctx);
   maxArc_ = 4.0 * (ctx.camera.width + ctx.camera.height);
   minGap_ = 1.5 * ctx.mm(p.penWidth);
@@ -173,7 +190,27 @@ double LineHatcher::wantedCoverage(int family, double d, const Vec2& xy) const {
 double LineHatcher::dsepAt(const Pass& pass, const Tone& tone, const Vec2& xy) const {
   if (pass.family == 0) return tone.level == ToneLevel::Silhouette ? pass.dsepMin : 0.0;
   const double c = wantedCoverage(pass.family, tone.light + kStagger * stagger_, xy);
-  return c >= kMinCoverage ? std::max(pass.dsepMin, kSpacingGain * ctx_.mm(ctx_.params.penWidth) / c) : 0.0;
+  const double spread = probing_ ? kProbeSpacingRatio : 1.0;
+  return c >= kMinCoverage ? std::max(pass.dsepMin, spread * gainAt(pass, xy) * ctx_.mm(ctx_.params.penWidth) / c)
+                           : 0.0;
+}
+
+// The gain of d_sep over pen / coverage. Evenly spaced lines lie closer than d_sep where
+// they converge (down to d_test) and farther where they diverge (up to ~2 d_sep), so their
+// ink is not pen / d_sep, and how far off depends on the field's shape on the page (its
+// convergence, the view's foreshortening): for the first family the gain is measured on
+// the page. The probe's lines are drawn at kSpacingGain; the coverage of the strips they
+// stand for (d_sep x length per area, 1 where the lines lie exactly d_sep apart) is their
+// ink over the wanted coverage, times that gain. The lines' ink responds faster than
+// 1 / d_sep when d_sep changes (lines farther apart also stop farther from their
+// neighbours: on a sphere ~d_sep^-1.6), so the measured ratio is corrected halfway in log
+// (its square root), one damped step of the fixed point instead of an overshoot.
+// Later families are measured by the ink they add to (wantedCoverage).
+double LineHatcher::gainAt(const Pass& pass, const Vec2& xy) const {
+  if (pass.family != 1 || !measured_) return kSpacingGain;
+  const double s = strip_.at(xy);
+  if (!(s > 0.0)) return kSpacingGain;
+  return kSpacingGain * std::sqrt(std::clamp(s / kSpacingGain, kMeasuredRatioMin, kMeasuredRatioMax));
 }
 
 // Normal and tone first (cheap); the field only where the pass could draw.
@@ -263,10 +300,8 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
     LineSample next;
     Stop stop = advance(cur, pass, next);
     const double moved = stop == kStops ? (next.xy - cur.xy).norm() : 0.0;
-    if (stop == kStops &&
-        grid.near(next.xy, std::max(kTestRatio * next.dsep, minGap_), line,
-                  sign * (arc + moved), gap))
-      stop = kNear;
+    const double test = std::max(kTestRatio * next.dsep, minGap_);  // d_test here
+    if (stop == kStops && grid.nearEither(next.xy, test, line, sign * (arc + moved), gap)) stop = kNear;
     if (stop == kStops) {
       stagnant = moved < 0.02 * step_ ? stagnant + 1 : 0;  // e.g. heading straight at the eye
       if (arc + moved > maxArc_ || stagnant > 20) stop = kLength;
@@ -276,7 +311,7 @@ std::vector<LineSample> LineHatcher::traceHalf(const LineSample& seed, double si
       return half;
     }
     arc += moved;
-    grid.insert(next.xy, line, sign * arc);
+    grid.insert(next.xy, line, sign * arc, test);
     half.push_back(next);
     cur = next;
   }
@@ -333,7 +368,7 @@ bool LineHatcher::trySeed(const Vec2& xy, const Pass& pass, float* seen) {
   // Trace both ways from the seed.
   const int id = nextLine_++;
   ++counts_.traced;
-  grid.insert(seed.xy, id, 0.0);
+  grid.insert(seed.xy, id, 0.0, std::max(kTestRatio * seed.dsep, minGap_));
   std::vector<LineSample> fwd = traceHalf(seed, 1.0, pass, id);
   std::vector<LineSample> bwd = traceHalf(seed, -1.0, pass, id);
   std::vector<LineSample> line(bwd.rbegin(), bwd.rend());
@@ -373,11 +408,37 @@ void LineHatcher::seedBeside(const std::vector<LineSample>& line, const Pass& pa
 void LineHatcher::emit(const std::vector<LineSample>& line, const Pass& pass) {
   std::vector<Vec2> xy(line.size());
   for (size_t i = 0; i < line.size(); ++i) xy[i] = line[i].xy;
+  if (probing_) {
+    Stroke strip{xy, std::vector<double>(line.size())};
+    for (size_t i = 0; i < line.size(); ++i) strip.widths[i] = line[i].dsep;
+    strip_.add(strip, 0.0);
+    return;
+  }
   const size_t before = pass.layer->strokes.size();
   emitStroke(*pass.layer, xy, pass.thick, !pass.thick, ctx_.params);
   if (pass.family == 0) return;
   for (size_t i = before; i < pass.layer->strokes.size(); ++i)
     ink_.add(pass.layer->strokes[i], ctx_.mm(ctx_.params.penWidth));
+}
+
+// Draws the first family once as a probe, for its spacing measured on the page (gainAt):
+// nothing of it is kept but strip_, the grid and line numbers start again. With longer
+// steps: the lines' spacing is what is measured, not their shape.
+void LineHatcher::probeFamily(const Pass& pass) {
+  Pass probe = pass;
+  probe.name = "hatch_probe";
+  probe.dsepMin *= kProbeSpacingRatio, probe.dsepMax *= kProbeSpacingRatio;
+  probing_ = true;
+  const double step = step_, modelStep = maxModelStep_;
+  step_ *= kProbeStepRatio, maxModelStep_ *= kProbeStepRatio;
+  runPass(probe);
+  step_ = step, maxModelStep_ = modelStep;
+  probing_ = false;
+  strip_.settleAlone();
+  measured_ = true;
+  grids_[pass.grid] = DrawingGrid(ctx_.camera.width, ctx_.camera.height, finest_);
+  nextLine_ = 0;
+  std::fill(std::begin(stops_), std::end(stops_), 0L);
 }
 
 void LineHatcher::run() {
@@ -398,9 +459,9 @@ void LineHatcher::run() {
       // (tone_map.h): densest at d = 0, lightest where it fades in.
       const double most = ctx_.coverage(0.0, 1);
       if (mapFamilies_ == 0 || most < kMinCoverage) continue;
-      pass.dsepMin = std::max(densest, pen / most);
+      pass.dsepMin = std::max(densest, std::sqrt(kMeasuredRatioMin) * pen / most);
       const double lightest = ctx_.coverage(familyStart(ctx_.toneMap, 1), 1);
-      pass.dsepMax = std::max(pass.dsepMin, pen / std::max(kMinCoverage, lightest));
+      pass.dsepMax = std::max(pass.dsepMin, std::sqrt(kMeasuredRatioMax) * pen / std::max(kMinCoverage, lightest));
     } else {
       if (family.family > mapFamilies_ + 1) break;
       pass.dsepMin = densest;
@@ -414,6 +475,7 @@ void LineHatcher::run() {
   passes.push_back({"contour", Follow::Contour, 0, rim, rim, 2, &out_.silhouette, true});
   out_.stats["lines"] = Json::object();
   for (size_t i = 0; i < passes.size(); ++i) {
+    if (passes[i].family == 1) probeFamily(passes[i]);
     runPass(passes[i]);
     if (i + 1 < passes.size() && passes[i + 1].family > 0) ink_.settle();  // what the next family reads
   }

@@ -9,18 +9,23 @@
 //   most half the particle spacing). Each sample is projected with Camera::toDrawing.
 //   Spacing (drawing units): a line starts only where no line of its family is
 //   closer than d_sep and stops where one is closer than d_test = max(kTestRatio x d_sep,
-//   1.5 x penWidth: converging lines stop before their ink merges into a blot)
+//   1.5 x penWidth: converging lines stop before their ink merges into a blot), the
+//   smaller of the two lines' d_test (so a line entering a denser region, as at a cast
+//   shadow's border, runs on into it instead of leaving a white band)
 //   (a uniform drawing grid per family answers the queries). d_sep follows the tonal
 //   value map (tone_map.h; Jobard & Lefer's variable density): one pass per family the
 //   map draws, lightest first,
 //     1. direction field, 2. cross field, 3. their diagonal (cross pen),
-//   each with d_sep = kSpacingGain x penWidth / c, drawn where c >= kMinCoverage. Family 1's
-//   c is the map's; a later family's is what the map asks of it and the lighter families
-//   together over the paper those actually left, measured on the page (PageInk: their
-//   strokes' ink blurred 1 mm over the model), so it makes up their shortfall (never
-//   denser than kDensestSpacing pen widths); a map of fewer than three families gets one
-//   more family at its darkest level, for what is still missing there. Each line shifts the level
-//   borders by its own fixed amount (kStagger), so line ends stagger across a border.
+//   each with d_sep = gain x penWidth / c, drawn where c >= kMinCoverage. Family 1's
+//   c is the map's and its gain is measured on the page: it is drawn once as a probe (at
+//   kSpacingGain, longer steps, not kept), and the spacing its lines actually kept, seen
+//   2 mm from afar, sets the gain where it is drawn again; a later family's c is what the
+//   map asks of it and the lighter families together over the paper those actually left,
+//   measured on the page (PageInk: their strokes' ink blurred 1 mm over the model), so it
+//   makes up their shortfall (never denser than kDensestSpacing pen widths); a map of
+//   fewer than three families gets one more family at its darkest level, for what is
+//   still missing there. Each line shifts the level borders by its own fixed amount
+//   (kStagger), so line ends stagger across a border.
 //   Lines stop where the map stops drawing their family, at occlusions and off the
 //   surface (StrokeVisibility), at boundaries (snapping jumps), at field
 //   singularities (coherence < kMinCoherence) and when they close on themselves.

@@ -62,17 +62,32 @@ void PageInk::add(const Stroke& stroke, double pen) {
   }
 }
 
-void PageInk::settle() {
+// The family's ink as coverage seen from afar: blurred over the model only (normalised by
+// the blurred mask, so the paper outside the silhouette does not lighten the rim), 0 off
+// it. Clears the family.
+std::vector<float> PageInk::seenFamily() {
   const double area = cell_ * cell_;
   for (size_t i = 0; i < family_.size(); ++i) family_[i] = static_cast<float>(family_[i] / area * mask_[i]);
-  const std::vector<float> seen = blurred(family_);
-  for (size_t i = 0; i < coverage_.size(); ++i) {
+  std::vector<float> seen = blurred(family_);
+  for (size_t i = 0; i < seen.size(); ++i) {
     const bool onModel = blurredMask_[i] > 1e-3f && mask_[i] > 0.0f;
-    const double c = onModel ? std::min(kMaxCoverage, static_cast<double>(seen[i] / blurredMask_[i])) : 0.0;
+    seen[i] = onModel ? seen[i] / blurredMask_[i] : 0.0f;
+  }
+  discard();
+  return seen;
+}
+
+void PageInk::settle() {
+  const std::vector<float> seen = seenFamily();
+  for (size_t i = 0; i < coverage_.size(); ++i) {
+    const double c = std::min(kMaxCoverage, static_cast<double>(seen[i]));
     coverage_[i] = static_cast<float>(1.0 - (1.0 - coverage_[i]) * (1.0 - c));
   }
-  std::fill(family_.begin(), family_.end(), 0.0f);
 }
+
+void PageInk::settleAlone() { coverage_ = seenFamily(); }
+
+void PageInk::discard() { std::fill(family_.begin(), family_.end(), 0.0f); }
 
 double PageInk::at(const Vec2& xy) const {
   const Corners c = cornersOf(xy);

@@ -24,6 +24,11 @@ class PageInk {
   // Ends the family: its ink, blurred, joins the coverage the next families read, as
   // independent layers do (1 - c = prod (1 - c_j)).
   void settle();
+  // Ends the family as a measure of its own: its coverage, blurred and not bounded, replaces
+  // what at() reads (no layering).
+  void settleAlone();
+  // Drops the family being drawn (not settled).
+  void discard();
   // Coverage of the settled families at xy (bilinear between cell centres); 0 off the model.
   double at(const Vec2& xy) const;
 
@@ -35,6 +40,7 @@ class PageInk {
   Corners cornersOf(const Vec2& p) const;
   void splat(const Vec2& p, double area);
   std::vector<float> blurred(const std::vector<float>& in) const;
+  std::vector<float> seenFamily();
 
   int cols_ = 1, rows_ = 1;
   double cell_ = 1.0, sigma_ = 1.0;  // sigma in cells

@@ -8,6 +8,7 @@
 
 #include "hatch/core/error.h"
 #include "hatch/illustrate/cast_shadow.h"
+#include "hatch/illustrate/stroke_visibility.h"
 #include "hatch/illustrate/tone_map.h"
 #include "mesh_suite.h"
 #include "scene.h"
@@ -204,6 +205,74 @@ TEST(CastShadow, EveryMeshOfTheSuite) {
       EXPECT_LT(q.inkOff, 0.01);
       EXPECT_GT(ill.hatch.strokes.size(), 10u);
     }
+  }
+}
+
+// Distance in pixels (chamfer 3-4, within ~8%) from each pixel to the nearest pixel where
+// `from` is set; row-major cols x rows.
+std::vector<double> distanceTo(const std::vector<char>& from, int cols, int rows) {
+  std::vector<double> d(from.size(), 1e9);
+  for (size_t i = 0; i < from.size(); ++i)
+    if (from[i]) d[i] = 0.0;
+  auto relax = [&](int x, int y, int dx, int dy, double w) {
+    const int u = x + dx, v = y + dy;
+    if (u < 0 || v < 0 || u >= cols || v >= rows) return;
+    double& here = d[static_cast<size_t>(y) * cols + x];
+    here = std::min(here, d[static_cast<size_t>(v) * cols + u] + w);
+  };
+  for (int y = 0; y < rows; ++y)
+    for (int x = 0; x < cols; ++x)
+      relax(x, y, -1, 0, 1.0), relax(x, y, 0, -1, 1.0), relax(x, y, -1, -1, 4.0 / 3), relax(x, y, 1, -1, 4.0 / 3);
+  for (int y = rows - 1; y >= 0; --y)
+    for (int x = cols - 1; x >= 0; --x)
+      relax(x, y, 1, 0, 1.0), relax(x, y, 0, 1, 1.0), relax(x, y, 1, 1, 4.0 / 3), relax(x, y, -1, 1, 4.0 / 3);
+  return d;
+}
+
+// The lines of the lit plane run up to the shadow's cross-hatching: no white band along the
+// border, on either side. Light from above at an angle, so the lit plane is a midtone drawn
+// by the direction family and the shadow (an ellipse in front of the sphere) by three.
+// Mean ink within 1 mm of the border against the mean ink over 4 mm from it, each side.
+TEST(CastShadow, NoWhiteBandAlongTheShadowBorder) {
+  const Scene scene = shadowScene();
+  const Vec3 light = Vec3(0.6, -0.5, -1.0).normalized();
+  IllustrationParams p = defaultParams(StrokeStyle::Lines);
+  p.light = light;
+  p.shadows = true;
+  const CastShadow shadow(scene.soup, light);
+  const Illustration ill =
+      illustrate(scene.soup, *scene.index, scene.particles, scene.camera, *scene.depth, p, &shadow);
+  const InkImage img = inkImage(ill, scene.camera, 1.0);
+  const StrokeVisibility vis(scene.soup, scene.camera, *scene.depth);
+  const size_t n = static_cast<size_t>(img.cols) * img.rows;
+  std::vector<char> plane(n, 0), dark(n, 0), lit(n, 0);
+  for (int y = 0; y < img.rows; ++y)
+    for (int x = 0; x < img.cols; ++x) {
+      const SurfacePoint sp = vis.surfaceAt(x + 0.5, y + 0.5);
+      if (sp.triangle < 0 || std::abs(sp.position.z()) > 1e-9) continue;
+      const size_t i = static_cast<size_t>(y) * img.cols + x;
+      const bool inLight = shadow.lit(sp.position, -light.z());
+      (inLight ? lit : dark)[i] = 1;
+      plane[i] = !nearTheSphere(scene, x + 0.5, y + 0.5, 8.0);
+    }
+  const std::vector<double> toDark = distanceTo(dark, img.cols, img.rows), toLit = distanceTo(lit, img.cols, img.rows);
+  const double mm = kUnitsPerMm;  // pixels per mm at 1 pixel per drawing unit
+  for (bool side : {true, false}) {  // the lit side, then the shadow's
+    const std::vector<double>& d = side ? toDark : toLit;
+    const std::vector<char>& mine = side ? lit : dark;
+    double band = 0.0, far = 0.0;
+    long bandPixels = 0, farPixels = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (!plane[i] || !mine[i]) continue;
+      if (d[i] <= 1.0 * mm) band += img.ink[i], ++bandPixels;
+      else if (d[i] > 4.0 * mm) far += img.ink[i], ++farPixels;
+    }
+    ASSERT_GT(bandPixels, 300);
+    ASSERT_GT(farPixels, 2000);
+    band /= bandPixels, far /= farPixels;
+    std::printf("[ shadow border ] %s side: ink within 1 mm %.3f (%ld px), over 4 mm away %.3f (%ld px)\n",
+                side ? "lit" : "shadow", band, bandPixels, far, farPixels);
+    EXPECT_GT(band, 0.8 * far);
   }
 }
 

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <utility>
 
 #include "hatch/illustrate/illustrate.h"
 #include "mesh_suite.h"
@@ -132,6 +134,38 @@ TEST(ToneResponse, LinesInkFollowsTheTargetInLightAndDarkTenths) {
     }
     EXPECT_GE(light, 2);  // the test sees both ends of the range
     EXPECT_GE(dark, 2);
+  }
+}
+
+// The light tenths, where the direction family draws alone, on the sphere and the torus each
+// seen at two elevations: the ink follows the target within kTolerance whatever the lines'
+// convergence on the page (radial on the sphere toward the point facing the eye, along and
+// across the foreshortened torus). Spacing the lines at pen / coverage times one fixed gain
+// over-inked the sphere's 0.35 tenth by 14%.
+TEST(ToneResponse, LinesLightTenthsFollowTheTargetAtTwoViewAngles) {
+  constexpr double kTolerance = 0.07;  // relative
+  constexpr long kMinPixels = 400;
+  for (double elevation : {20.0, 60.0}) {
+    CameraParams view;
+    view.elevationDeg = elevation;
+    const std::pair<const char*, TriangleSoup> shapes[] = {{"sphere", test::icosphere(5)},
+                                                            {"torus", test::torus(1.0, 0.35, 144, 72)}};
+    for (const auto& [name, soup] : shapes) {
+      SCOPED_TRACE(std::string(name) + " at elevation " + std::to_string(static_cast<int>(elevation)));
+      IllustrationParams p = test::defaultParams(StrokeStyle::Lines);
+      p.toneMap = toneMapFor(p);
+      const Tenths t = tenthsOf(test::makeScene(soup, view, 25000), p);
+      const int border = static_cast<int>(10.0 * targetTone(*p.toneMap, p.theta1));  // the highlight's edge
+      int light = 0;
+      for (int b = border + 1; b < 10; ++b) {
+        if (t.count[b] < kMinPixels || t.target[b] >= 0.4) continue;
+        std::printf("[ light tenths ] %-6s el %2.0f target %.3f ink %.3f (%ld px)\n", name, elevation, t.target[b],
+                    t.ink[b], t.count[b]);
+        EXPECT_NEAR(t.ink[b], t.target[b], kTolerance * t.target[b]) << "tenth " << b;
+        ++light;
+      }
+      EXPECT_GE(light, 2);
+    }
   }
 }
 
