@@ -24,7 +24,7 @@ namespace hatch {
 namespace {
 
 constexpr double kSlackRel = 1e-9;    // rounding slack relative to |coordinates| + r
-constexpr double kMinUsefulReach = 0.25;  // a capped list reaching less than this x reach is not kept
+constexpr double kMinUsefulReach = 0.1;  // a capped list reaching less than this x reach is not kept
 constexpr std::uint8_t kBackoff = 8;  // BVH queries before a point with no useful list tries again
 
 }  // namespace
@@ -101,11 +101,12 @@ SurfacePoint SurfaceTracker::Impl::rebuild(size_t i, const Vec3& p, int hint) {
   double bound = detail::closestAmong(surface_, p, &hint, 1).distance;  // >= the surface's distance d0
   if (bound > 2.0 * reach_) bound = surface_.closest(p, hint).distance;  // a far hint: ask the BVH for d0
   double r = bound + 2.0 * reach_;
-  surface_.near(p, r, found);
+  surface_.near(p, r, found, kCapacity + 1);  // one more than a list holds, to cut at a change of distance
   size_t k = found.size();
   if (k > static_cast<size_t>(kCapacity)) {
     // Keep the nearest ones, cut between two different distances: the list is then
-    // exactly the triangles within r = the last kept distance.
+    // exactly the triangles within r = the last kept distance (any triangle nearer
+    // than found[kCapacity] is among the found).
     k = kCapacity;
     while (k > 0 && !(found[k - 1].first < found[k].first)) --k;
     r = k > 0 ? found[k - 1].first : 0.0;

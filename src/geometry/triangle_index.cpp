@@ -141,7 +141,7 @@ struct TriangleIndex::Impl {
   template <class Visit>
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
-  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
+  void near(const Vec3& p, double radius, size_t limit, std::vector<std::pair<double, int>>& out) const;
   SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved,
                             int first) const;
   template <class Query>
@@ -428,12 +428,16 @@ SurfacePoint TriangleIndex::Impl::query(const Vec3& p, int hint) const {
   return c.answer();
 }
 
-void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
+// With `limit` pairs found, the farthest of them (the top of the max-heap `out`) is the
+// new radius: a triangle farther than it cannot displace one (ties go to the lower index,
+// which the heap's pair order decides).
+void TriangleIndex::Impl::near(const Vec3& p, double radius, size_t limit,
+                               std::vector<std::pair<double, int>>& out) const {
   out.clear();
+  if (limit == 0) return;
   const double r2 = radius * radius;
   const double slack = kSlackRel * (sceneScale + p.cwiseAbs().maxCoeff());
-  const double bound = (radius + slack) * (radius + slack);
-  const double reach = radius + slack;
+  double reach = radius + slack, bound = reach * reach;
   traverse(p, bound, [&](const Node& node) {
     for (int i = node.first; i < node.first + node.count; ++i) {
       // Pruned when the triangle's ball, or its plane, is farther than the radius.
@@ -445,7 +449,21 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, std::vector<std::pa
       Vec3 bary;
       const double d2 =
           (p - detail::closestOnTriangle(p, leafTris[i][0], leafTris[i][1], leafTris[i][2], &bary)).squaredNorm();
-      if (d2 <= r2) out.emplace_back(std::sqrt(d2), leafIds[i]);
+      if (d2 > r2) continue;
+      const std::pair<double, int> found(std::sqrt(d2), leafIds[i]);
+      if (out.size() < limit) {
+        out.push_back(found);
+        if (out.size() < limit) continue;
+        std::make_heap(out.begin(), out.end());
+      } else if (found < out.front()) {
+        std::pop_heap(out.begin(), out.end());
+        out.back() = found;
+        std::push_heap(out.begin(), out.end());
+      } else {
+        continue;
+      }
+      reach = out.front().first + slack;
+      bound = reach * reach;
     }
   });
   std::sort(out.begin(), out.end());
@@ -505,8 +523,9 @@ TriangleIndex& TriangleIndex::operator=(TriangleIndex&&) noexcept = default;
 
 SurfacePoint TriangleIndex::closest(const Vec3& p) const { return impl_->query(p, -1); }
 SurfacePoint TriangleIndex::closest(const Vec3& p, int hint) const { return impl_->query(p, hint); }
-void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const {
-  impl_->near(p, radius, out);
+void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out,
+                         size_t limit) const {
+  impl_->near(p, radius, limit, out);
 }
 SurfacePoint detail::TriangleIndexAccess::closestAmong(const TriangleIndex& index, const Vec3& p, const int* ids,
                                                       int count, const double* from, double moved, int first) {

@@ -156,6 +156,15 @@ TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
         if (d2s[t] <= radius * radius) within.push_back(t);
       if (got != within && ++mismatches <= 5)
         ADD_FAILURE() << m.name << " point " << q << " near: " << got.size() << " triangles, brute " << within.size();
+      // near() with a limit: the first `limit` pairs of the unlimited answer, the same distances.
+      const std::vector<std::pair<double, int>> all = found;
+      for (size_t limit : {size_t(1), size_t(5), size_t(13), all.size() + 1}) {
+        index.near(p, radius, found, limit);
+        const std::vector<std::pair<double, int>> prefix(all.begin(), all.begin() + std::min(limit, all.size()));
+        if (found != prefix && ++mismatches <= 5)
+          ADD_FAILURE() << m.name << " point " << q << " near, limit " << limit << ": " << found.size()
+                        << " pairs, not the first of " << all.size();
+      }
     }
     EXPECT_EQ(mismatches, 0) << m.name << " over " << pts.size() << " points";
   }

@@ -3,6 +3,7 @@
 // triangles). Correct for soups, non-manifold input and points near sharp edges.
 // All positions and distances are in model coordinates / model units.
 
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -48,8 +49,11 @@ class TriangleIndex {
   // triangle index, e.g. last step's) is near the answer. hint < 0 or out of range is ignored.
   SurfacePoint closest(const Vec3& p, int hint) const;
   // Every triangle at distance <= radius from p (measured as closest() measures it):
-  // (distance, triangle) pairs in increasing order, replacing `out`'s contents.
-  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out) const;
+  // (distance, triangle) pairs in increasing order, replacing `out`'s contents. With a
+  // `limit`, only the first `limit` of those pairs (the nearest, ties by lower index),
+  // found without measuring the farther triangles.
+  void near(const Vec3& p, double radius, std::vector<std::pair<double, int>>& out,
+            size_t limit = std::numeric_limits<size_t>::max()) const;
   // Unit right-hand-rule normal of triangle t ((b-a) x (c-a), normalised; zero if degenerate
   // or t out of range).
   Vec3 normal(int t) const;
