@@ -1,6 +1,6 @@
 // Particle seeding, paper section 4 "Initialization": Loop-refine the input (the
 // base mesh) and take the refined vertices as particles (SeedingMode::Loop), or
-// sample the surface evenly and thin to a Poisson-disk set (SeedingMode::Uniform,
+// sample the input evenly and thin to a Poisson-disk set (SeedingMode::Uniform,
 // the default here).
 
 #include <algorithm>
@@ -109,29 +109,6 @@ int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params) {
   return level;
 }
 
-double longestEdge(const RefinedMesh& mesh) {
-  double longest2 = 0.0;
-  for (const Tri& f : mesh.triangles)
-    for (int k = 0; k < 3; ++k)
-      longest2 = std::max(longest2, (mesh.positions[f[(k + 1) % 3]] - mesh.positions[f[k]]).squaredNorm());
-  return std::sqrt(longest2);
-}
-
-int uniformLoopLevel(const RefinedMesh& control, int particles, double totalArea) {
-  if (particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
-  const double spacing = poissonSpacing(totalArea, particles), longest = longestEdge(control);
-  const double faces = double(control.triangles.size());
-  auto fits = [&](int l) { return loopVertexCount(control, l) <= kMaxRefinedVertices; };
-  // Each Loop step about halves every edge: the smallest level taking the longest
-  // edge to the spacing, within the oversample cap on the refined face count.
-  int level = 0;
-  while (longest / std::ldexp(1.0, level) > spacing &&
-         faces * std::ldexp(1.0, 2 * (level + 1)) <= kUniformRefinedFaces * particles && fits(level + 1))
-    ++level;
-  if (level == 0 && longest > spacing && fits(1)) level = 1;  // coarser than the spacing: refine once at least
-  return level;
-}
-
 namespace {
 
 // SeedingMode::Loop, the paper: every Loop-refined vertex, projected onto the input.
@@ -146,10 +123,12 @@ ParticleSet seedLoop(const TriangleSoup& soup, const TriangleIndex& surface, con
   return particlesInMortonOrder(proj, surface, totalArea, [&](int i) { return kRho0 * area[i]; });
 }
 
-// SeedingMode::Uniform: Loop-refine the input (uniformLoopLevel), draw even
-// candidates by area on the refined triangles, thin them to a Poisson-disk set of
-// exactly `particles`, project the kept ones onto the input; each particle's area is
-// A / N (A the input's area).
+// SeedingMode::Uniform: even candidates drawn by area on the input's own triangles,
+// thinned to a Poisson-disk set of exactly `particles`; each particle's area is A / N
+// (A the input's area). Not on a Loop-refined surface projected back: on a coarse
+// input the refined surface lies well inside the faces (a box's refined corners are
+// rounded off), and its closest points leave the faces' far corners empty (on a
+// 180-face control mesh the lower third of a box-shaped leg had no particle).
 ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params,
                         double totalArea) {
   if (params.particles < 1) throw Error(Error::Kind::Usage, "", "seeding needs at least one particle");
@@ -157,19 +136,17 @@ ParticleSet seedUniform(const TriangleSoup& soup, const TriangleIndex& surface, 
     throw Error(Error::Kind::Usage, "",
                 "seeding: at most " + std::to_string(kMaxUniformParticles) + " particles in uniform mode (asked for " +
                     std::to_string(params.particles) + ")");
-  const RefinedMesh control = loopControlMesh(soup);
-  if (control.triangles.empty())
-    throw Error(Error::Kind::Runtime, "", "seeding: the mesh has no face with non-zero area");
-  RefinedMesh refined = detail::loopRefineControl(control, uniformLoopLevel(control, params.particles, totalArea));
-  const TriangleSoup fine{std::move(refined.positions), std::move(refined.triangles), {}, {}};
   const long count = static_cast<long>(std::ceil(kUniformCandidates * params.particles));
-  const detail::AreaSamples cand = detail::sampleByArea(fine, count, params.seed);
+  const detail::AreaSamples cand = detail::sampleByArea(soup, count, params.seed);
   const std::vector<int> ids = detail::poissonDiskSample(cand.position, params.particles, cand.area, params.seed);
-  detail::BigVector<Vec3> kept(ids.size());
-  for (size_t k = 0; k < ids.size(); ++k) kept[k] = cand.position[ids[k]];
-  const detail::BigVector<SurfacePoint> proj = projectOntoSurface(kept, surface);
-  const double mass = kRho0 * totalArea / double(proj.size());
-  return particlesInMortonOrder(proj, surface, totalArea, [&](int) { return mass; });
+  detail::BigVector<SurfacePoint> onInput(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) {
+    const int i = ids[k];
+    onInput[k].position = cand.position[i];
+    onInput[k].triangle = cand.triangle[i];
+  }
+  const double mass = kRho0 * totalArea / double(onInput.size());
+  return particlesInMortonOrder(onInput, surface, totalArea, [&](int) { return mass; });
 }
 
 }  // namespace

@@ -338,49 +338,56 @@ TEST(SeedParticles, LevelChoice) {
   EXPECT_EQ(chooseLoopLevel(control, p), 3);
 }
 
-// Uniform mode Loop-refines a coarse input before sampling: icosphere(1) (edges
-// about 0.65) at 15000 particles (spacing about 0.031) needs several levels; the
-// refined longest edge ends up about one target spacing. The particles are
-// projected back: on the input's own triangles, not on the (shrunken) refined surface.
-TEST(SeedParticles, UniformRefinesCoarseInputAndProjectsBack) {
-  const TriangleSoup s = test::icosphere(1);
+// A cube of 12 triangles, side 2, centred at the origin.
+TriangleSoup coarseCube() {
+  TriangleSoup s;
+  for (int k = 0; k < 8; ++k) s.positions.push_back(Vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    s.triangles.push_back({q[0], q[1], q[2]});
+    s.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return s;
+}
+
+// Uniform mode samples the input's own faces: a coarse cube (12 triangles, whose Loop
+// surface is a rounded blob well inside the faces) gets as many particles per unit area
+// in its faces' corner cells as in their middles. A Loop-refined surface projected back
+// left the corners nearly empty (the blob's closest points crowd toward the faces' centres).
+TEST(SeedParticles, UniformFillsTheCornersOfCoarseFaces) {
+  const TriangleSoup s = coarseCube();
   const TriangleIndex index(s);
-  const RefinedMesh control = loopControlMesh(s);
-  const double a = area(s), d = poissonSpacing(a, 15000);
-  const int level = uniformLoopLevel(control, 15000, a);
-  const RefinedMesh refined = loopRefine(s, level);
-  std::printf("[ seed ] icosphere(1), 15000 particles: Loop level %d, longest edge %.4f -> %.4f, spacing %.4f, "
-              "%zu refined faces\n", level, longestEdge(control), longestEdge(refined), d, refined.triangles.size());
-  EXPECT_GE(level, 1);
-  EXPECT_LE(longestEdge(refined), 1.5 * d);
-  EXPECT_GT(longestEdge(refined), 0.3 * d);
-  EXPECT_LE(static_cast<double>(refined.triangles.size()), kUniformRefinedFaces * 15000);
   SeedParams p;
-  p.particles = 15000;
+  p.particles = 6000;
   const ParticleSet ps = seedParticles(s, index, p);
-  EXPECT_EQ(ps.size(), 15000u);
-  expectValidParticles(ps, s, index, "icosphere(1) uniform");
-  // expectValidParticles checked every particle is on its input triangle (1e-9 of the
-  // diagonal); that is the projection's doing: the refined vertices themselves are
-  // well off the input (Loop smoothing shrinks the polyhedron).
-  double off = 0.0;
-  for (const Vec3& v : refined.positions) off = std::max(off, index.closest(v).distance);
-  std::printf("[ seed ] icosphere(1): refined vertices up to %.4f off the input\n", off);
-  EXPECT_GT(off, 1e-3);
-  // Even though the projection moves points by up to a few spacings' worth of
-  // shrinkage, neighbours move together: the set stays Poisson-disk on the input.
+  ASSERT_EQ(ps.size(), 6000u);
+  expectValidParticles(ps, s, index, "coarse cube uniform");
+  // Each face in 4 x 4 cells (area 0.25 each): count the corner and the middle cells.
+  long corner = 0, middle = 0;
+  for (const Vec3& q : ps.position) {
+    int axis = 0;
+    q.cwiseAbs().maxCoeff(&axis);
+    const double u = q[(axis + 1) % 3], v = q[(axis + 2) % 3];
+    auto cell = [](double w) { return std::clamp(static_cast<int>((w + 1.0) * 2.0), 0, 3); };
+    const int cu = cell(u), cv = cell(v);
+    const bool uEdge = cu == 0 || cu == 3, vEdge = cv == 0 || cv == 3;
+    if (uEdge && vEdge) ++corner;
+    if (!uEdge && !vEdge) ++middle;
+  }
+  // Both are 4 cells of 16 on every face: a quarter of the particles each.
+  const double expected = ps.size() / 4.0;
+  std::printf("[ seed ] coarse cube: corner cells %ld, middle cells %ld particles (even: %.0f)\n", corner, middle,
+              expected);
+  EXPECT_NEAR(corner / expected, 1.0, 0.05);
+  EXPECT_NEAR(middle / expected, 1.0, 0.05);
+  // And the set is Poisson-disk on the input.
   const std::vector<double> nn = nearestNeighbour(ps.position);
   double mean = 0.0;
   for (double x : nn) mean += x / nn.size();
-  const double lo = *std::min_element(nn.begin(), nn.end());
-  std::printf("[ seed ] icosphere(1) projected NN distance: min/mean %.3f, min/d %.3f, mean/d %.3f\n", lo / mean,
-              lo / d, mean / d);
-  EXPECT_GT(lo / mean, 0.6);
+  const double d = poissonSpacing(area(s), p.particles);
+  EXPECT_GT(*std::min_element(nn.begin(), nn.end()) / mean, 0.6);
   EXPECT_GT(mean / d, 0.65);
   EXPECT_LT(mean / d, 1.0);
-  // Level bounds: zero particles throws, a fine input needs no level.
-  EXPECT_THROW(uniformLoopLevel(control, 0, a), Error);
-  EXPECT_EQ(uniformLoopLevel(control, 5, a), 0);
 }
 
 // Timings for the report: run with --gtest_also_run_disabled_tests.

@@ -1,8 +1,8 @@
 #pragma once
-// Particle seeding (paper section 4, "Initialization"): Loop subdivision of the
-// input through OpenSubdiv Far, then either every refined vertex (Loop mode, the
-// paper) or (by default) an even, Poisson-disk thinning of the refined surface, so
-// the particle density does not follow the input's triangle density.
+// Particle seeding (paper section 4, "Initialization"): either every vertex of the
+// input's Loop subdivision through OpenSubdiv Far (Loop mode, the paper) or (by
+// default) an even, Poisson-disk thinning of points drawn on the input's own
+// triangles, so the particle density does not follow the input's triangle density.
 
 #include <vector>
 
@@ -15,8 +15,7 @@ class TriangleIndex;
 
 enum class SeedingMode {
   Loop,     // the paper: every vertex of the Loop-refined mesh is a particle
-  Uniform,  // Loop-refine, sample the refined surface evenly by area, thin to a
-            // Poisson-disk set, project onto the input (default)
+  Uniform,  // sample the input evenly by area, thin to a Poisson-disk set (default)
 };
 
 // No Loop level is chosen (or accepted when forced) whose refined vertex count would
@@ -26,10 +25,6 @@ inline constexpr long kMaxRefinedVertices = 8'000'000;
 // accepts at most kMaxUniformParticles (about 1.5 GB of working memory at the cap).
 inline constexpr double kUniformCandidates = 3.0;
 inline constexpr int kMaxUniformParticles = 5'000'000;
-// Uniform mode's oversample cap: its Loop level never makes more refined triangles
-// than kUniformRefinedFaces x particles (except the one level a coarse input always
-// gets, see uniformLoopLevel), so the refinement stays cheap next to the thinning.
-inline constexpr double kUniformRefinedFaces = 16.0;
 
 struct SeedParams {
   SeedingMode mode = SeedingMode::Uniform;
@@ -66,19 +61,6 @@ long loopVertexCount(const RefinedMesh& control, int levels);
 // Throws Error(Usage) if particles < 1 with levels < 0.
 int chooseLoopLevel(const RefinedMesh& control, const SeedParams& params);
 
-// Longest edge of a mesh's triangles (model units; 0 if it has none).
-double longestEdge(const RefinedMesh& mesh);
-
-// The Loop level of Uniform mode, for `particles` particles on input area totalArea
-// (model units^2): the smallest level L with longestEdge(control) / 2^L <=
-// poissonSpacing(totalArea, particles) (each Loop step about halves every edge, so
-// the coarsest region of the refined mesh is about one target spacing across),
-// lowered so that 4^L x control faces <= kUniformRefinedFaces x particles, but at
-// least 1 when longestEdge(control) exceeds the spacing; never a level whose vertex
-// count exceeds kMaxRefinedVertices (then 0 if even level 1 does). Throws
-// Error(Usage) if particles < 1.
-int uniformLoopLevel(const RefinedMesh& control, int particles, double totalArea);
-
 // The Poisson-disk spacing scale of N points on area A (Yuksel 2015, 2D r_max):
 // d = 2 r_max = 2 sqrt(A / (2 sqrt(3) N)), the neighbour distance of N points in a
 // hexagonal packing. Uniform mode's particles end up with mean nearest-neighbour
@@ -90,28 +72,24 @@ double poissonSpacing(double totalArea, int particles);
 // (index into soup.triangles), normal (surface.normal(triangle)), mass (rho0 = 1 x
 // area, model units^2; the solver rescales), spacing = sqrt(A / N) with A the soup's
 // total triangle area, velocity zero, density rho0, pressure zero; sphNormal empty.
-// Uniform (the default): the input is Loop-refined (same control mesh and
-// OpenSubdiv path as Loop mode) to level uniformLoopLevel, so the coarsest region is
-// refined to about the target spacing; kUniformCandidates x particles candidates are
-// drawn uniformly by area over the REFINED triangles (seeded), thinned by dart
-// throwing in a seeded order at a calibrated radius, the small surplus removed by
-// weighted sample elimination (Yuksel 2015) with distances and area measured on the
-// refined surface: exactly `particles` points. Loop smoothing moves the refined
-// surface off the input (inwards on convex parts), so each kept point is then
-// projected with surface.closest, which gives its position, triangle and normal.
-// Candidates are drawn by area, not taken from the refined vertices, because vertex
-// density follows the input's triangle density. The projection moves neighbours
-// together but compresses the set where the refined surface bends away from a
-// coarse input face: on icosphere(1) at 15000 particles (refined vertices up to 2.7
-// spacings off the input) the minimum NN distance drops from 0.58 d to 0.53 d, and
-// the uneven sphere's halves differ by 3% in density (1% without Loop), seed_test. Mass rho0 x A / N, A the INPUT area
-// (the set is even, so every particle covers about the same area). Loop: every vertex of the Loop level chosen by
-// chooseLoopLevel, projected with surface.closest; mass rho0 x a third of the incident refined-triangle areas (on the
-// projected positions). Particles come in the Morton (Z-curve) order of their positions (cells about one spacing wide),
-// so spatial neighbours are close in memory. `surface` must be built from `soup`. Deterministic for a given
-// params.seed, for any OpenMP thread count. Throws Error(Runtime) if the soup has no faces (or none with area), or
-// (both modes) if OpenSubdiv rejects the welded topology, Error(Usage) if particles < 1 (Uniform, or Loop with levels <
-// 0), if particles > kMaxUniformParticles in Uniform mode, or if a forced Loop level exceeds kMaxRefinedVertices.
+// Uniform (the default): kUniformCandidates x particles candidates are drawn uniformly
+// by area over the input's own triangles (seeded), thinned by dart throwing in a seeded
+// order at a calibrated radius, the small surplus removed by weighted sample
+// elimination (Yuksel 2015): exactly `particles` points, each on its input triangle.
+// Not drawn on a Loop-refined surface and projected back: Loop smoothing moves the
+// refined surface inside a coarse input (a box's corners are rounded off), and the
+// closest points of the refined surface leave the input faces' far corners without
+// particles. Mass rho0 x A / N, A the input area (the set is even, so every particle
+// covers about the same area). Loop: every vertex of the Loop level chosen by
+// chooseLoopLevel, projected with surface.closest; mass rho0 x a third of the incident
+// refined-triangle areas (on the projected positions). Particles come in the Morton
+// (Z-curve) order of their positions (cells about one spacing wide), so spatial
+// neighbours are close in memory. `surface` must be built from `soup`. Deterministic
+// for a given params.seed, for any OpenMP thread count. Throws Error(Runtime) if the
+// soup has no faces (or none with area), or (Loop mode) if OpenSubdiv rejects the
+// welded topology, Error(Usage) if particles < 1 (Uniform, or Loop with levels < 0),
+// if particles > kMaxUniformParticles in Uniform mode, or if a forced Loop level
+// exceeds kMaxRefinedVertices.
 ParticleSet seedParticles(const TriangleSoup& soup, const TriangleIndex& surface, const SeedParams& params);
 
 }  // namespace hatch
