@@ -1,5 +1,6 @@
 // Timings of the stages before the camera (render's prepareModel): loading a model,
-// building the surface index (BVH) and the outline topology (weld, edges, normals).
+// building the surface index (BVH), seeding and the outline topology (weld, edges, normals);
+// and of the view stage at the CLI's default camera and page (depth buffer, outline).
 // The model is $HATCH_BENCH_MODEL if set (e.g. a ladder model of scripts/bench.sh
 // pipeline), else a unit icosphere of 1.3M triangles written as OBJ to the temp folder.
 
@@ -14,7 +15,12 @@
 #include "bench_fixtures.h"
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/mesh/load.h"
+#include "hatch/view/camera.h"
+#include "hatch/view/depth_buffer.h"
 #include "hatch/view/outline.h"
+#ifdef HATCH_BENCH_HAVE_SEED
+#include "hatch/seed/seed.h"
+#endif
 
 namespace hatch::bench {
 
@@ -67,6 +73,50 @@ void outlineTopology(benchmark::State& state) {
   state.counters["faces"] = static_cast<double>(soup.triangles.size());
 }
 
+#ifdef HATCH_BENCH_HAVE_SEED
+// Seeding the model with range(0) particles (uniform mode, the CLI's default).
+void seedModel(benchmark::State& state) {
+  const TriangleSoup& soup = model();
+  const TriangleIndex surface(soup);
+  SeedParams params;
+  params.particles = static_cast<int>(state.range(0));
+  size_t got = 0;
+  for (auto _ : state) got = seedParticles(soup, surface, params).size();
+  state.counters["particles"] = static_cast<double>(got);
+}
+BENCHMARK(seedModel)->Arg(15000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
+#endif
+
+// The CLI's defaults: an 800 x 800 px page, --view 30,20, depth buffer at 2048 / 800
+// pixels per unit, outline pen 0.35 mm.
+constexpr double kPage = 800.0, kDepthPpu = 2048.0 / 800.0, kPenWidth = 0.35 * 96.0 / 25.4;
+
+Camera defaultCamera(const TriangleSoup& soup) { return makeCamera(soup, CameraParams{}, kPage, kPage); }
+
+void depthBuffer(benchmark::State& state) {
+  const TriangleSoup& soup = model();
+  const Camera camera = defaultCamera(soup);
+  for (auto _ : state) {
+    DepthBuffer depth(soup, camera, kDepthPpu);
+    benchmark::DoNotOptimize(&depth);
+  }
+  state.counters["faces"] = static_cast<double>(soup.triangles.size());
+}
+
+void outline(benchmark::State& state) {
+  const TriangleSoup& soup = model();
+  const Camera camera = defaultCamera(soup);
+  const OutlineTopology topology(soup);
+  const DepthBuffer depth(soup, camera, kDepthPpu);
+  OutlineParams params;
+  params.width = kPenWidth;
+  size_t strokes = 0;
+  for (auto _ : state) strokes = drawOutline(topology, camera, depth, params).strokes.size();
+  state.counters["strokes"] = static_cast<double>(strokes);
+}
+
+BENCHMARK(depthBuffer)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(outline)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(load)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(surfaceIndex)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(outlineTopology)->Unit(benchmark::kMillisecond)->UseRealTime();
