@@ -28,7 +28,8 @@ double soupArea(const TriangleSoup& soup) {
 }
 
 // Closest input-surface point of every refined vertex, queried in Morton order
-// (cache-friendly BVH walks); each query writes its own slot.
+// (cache-friendly BVH walks), each with the previous answer of its chunk as the hint (the
+// same answers, bit for bit: TriangleIndex::closest); each query writes its own slot.
 template <class Points>
 detail::BigVector<SurfacePoint> projectOntoSurface(const Points& positions, const TriangleIndex& surface) {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -38,8 +39,15 @@ detail::BigVector<SurfacePoint> projectOntoSurface(const Points& positions, cons
   const detail::PointGrid grid(positions, std::max((hi - lo).maxCoeff(), 1e-300) / double(1 << 10));
   const auto& order = grid.order();
   detail::BigVector<SurfacePoint> out(positions.size());
-#pragma omp parallel for schedule(dynamic, 4096) if(static_cast<long>(order.size()) >= detail::kMinParallel)
-  for (long k = 0; k < static_cast<long>(order.size()); ++k) out[order[k]] = surface.closest(positions[order[k]]);
+  const long n = static_cast<long>(order.size()), chunk = 4096;
+#pragma omp parallel for schedule(dynamic, 1) if(n >= detail::kMinParallel)
+  for (long c = 0; c < (n + chunk - 1) / chunk; ++c) {
+    int hint = -1;
+    for (long k = c * chunk; k < std::min(n, (c + 1) * chunk); ++k) {
+      out[order[k]] = surface.closest(positions[order[k]], hint);
+      hint = out[order[k]].triangle;
+    }
+  }
   return out;
 }
 
