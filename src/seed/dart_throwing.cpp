@@ -34,11 +34,8 @@ std::vector<int> throwDarts(const BigVector<Vec3>& pts, const BigVector<int>& or
   std::vector<int> out;
   const double r2 = r * r;
   for (int i : order) {
-    bool free = true;
-    grid.forEachInOctantOf(i, [&](int j) {
-      if (free && kept[j] && (pts[j] - pts[i]).squaredNorm() < r2) free = false;
-    });
-    if (free) {
+    const bool taken = grid.anyInOctantOf(i, [&](int j) { return kept[j] && (pts[j] - pts[i]).squaredNorm() < r2; });
+    if (!taken) {
       kept[i] = 1;
       out.push_back(i);
     }
@@ -116,9 +113,10 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   out.triangle.resize(count);
   const double total = prefix[nt];
   const AreaLookup lookup(prefix);
+  const double below = std::nextafter(total, 0.0);  // the largest u
 #pragma omp parallel for schedule(static) if(count >= kMinParallel)
   for (long j = 0; j < count; ++j) {
-    const double u = std::min(hash01(seed, j, 0) * total, std::nextafter(total, 0.0));
+    const double u = std::min(hash01(seed, j, 0) * total, below);
     const size_t t = std::min<size_t>(nt - 1, lookup.upperBound(u) - 1);
     const double s = std::sqrt(hash01(seed, j, 1)), v = hash01(seed, j, 2);
     out.position[j] = (1.0 - s) * corner(t, 0) + (s * (1.0 - v)) * corner(t, 1) + (s * v) * corner(t, 2);

@@ -227,14 +227,17 @@ RefinedMesh refineControl(const RefinedMesh& control, int levels, bool openSubdi
   if (loopVertexCount(control, levels) > kMaxRefinedVertices)
     throw Error(Error::Kind::Usage, "", "Loop subdivision: " + std::to_string(levels) + " levels would exceed " +
                                             std::to_string(kMaxRefinedVertices) + " vertices");
-  // The last level (3/4 of the work) by hand when only smooth masks apply there.
-  if (!openSubdivOnly) {
-    std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
+  // The last level (3/4 of the work) by hand when only smooth masks apply there. A base
+  // level with a boundary, a non-manifold edge or vertex keeps it at every level, so such
+  // a mesh goes to OpenSubdiv at once, with the same refiner (both ways give the same
+  // mesh, bit for bit; this only saves refining it twice).
+  std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
+  if (!openSubdivOnly && smoothClosed(refiner->GetLevel(0))) {
     const std::vector<Point> src = refineWithOpenSubdiv(*refiner, control, levels - 1, true);
     const Far::TopologyLevel& parent = refiner->GetLevel(levels - 1);
     if (smoothClosed(parent)) return loopStepSmooth(parent, src);
+    refiner = makeRefiner(control);
   }
-  std::unique_ptr<Far::TopologyRefiner> refiner = makeRefiner(control);
   std::vector<Point> src = refineWithOpenSubdiv(*refiner, control, levels, false);
   // Output: the last level's vertices and triangles.
   const Far::TopologyLevel& last = refiner->GetLevel(levels);

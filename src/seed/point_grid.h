@@ -149,20 +149,51 @@ class PointGrid {
         }
   }
 
+  // True if pred(j) holds for some point j that forEachInOctantOf(i, ...) visits; stops at
+  // the first one (the same visits, in the same order, up to it).
+  template <class Pred>
+  bool anyInOctantOf(int i, Pred&& pred) const {
+    const int c = cellOf_[i];
+    int off[3];
+    for (int a = 0; a < 3; ++a) {
+      const double u = (points_[i][a] - origin_[a]) / cell_;
+      off[a] = u - std::floor(u) < 0.5 ? 0 : 1;
+    }
+    const int* nb = &neighbours_[size_t(27) * c];
+    for (int dz = 0; dz < 2; ++dz)
+      for (int dy = 0; dy < 2; ++dy)
+        for (int dx = 0; dx < 2; ++dx) {
+          const int n = nb[(off[2] + dz) * 9 + (off[1] + dy) * 3 + off[0] + dx];
+          if (n < 0) continue;
+          for (int k = cellStart_[n]; k < cellStart_[n + 1]; ++k)
+            if (pred(order_[k])) return true;
+        }
+    return false;
+  }
+
   // For every non-empty cell, the indices of the 27 cells around it (-1 if empty),
   // z-major; needed by forEachInOctantOf.
   void buildNeighbours() {
     neighbours_.assign(size_t(27) * cellKeys_.size(), -1);
 #pragma omp parallel for schedule(static) if(static_cast<long>(cellKeys_.size()) >= kMinParallel)
     for (long c = 0; c < static_cast<long>(cellKeys_.size()); ++c) {
+      // Each axis's three spread coordinates once (mortonKey is their OR); the cell itself is c.
       const Eigen::Matrix<std::int64_t, 3, 1> at = cellCoord(c);
-      const std::int64_t cx = at[0], cy = at[1], cz = at[2];
-      for (int dz = -1; dz <= 1; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-          for (int dx = -1; dx <= 1; ++dx) {
-            const std::int64_t x = cx + dx, y = cy + dy, z = cz + dz;
-            if (x < 0 || y < 0 || z < 0 || x >= kMaxCoord || y >= kMaxCoord || z >= kMaxCoord) continue;
-            neighbours_[27 * c + (dz + 1) * 9 + (dy + 1) * 3 + dx + 1] = findCell(mortonKey(x, y, z));
+      std::uint64_t spread[3][3];
+      bool inside[3][3];
+      for (int a = 0; a < 3; ++a)
+        for (int d = 0; d < 3; ++d) {
+          const std::int64_t v = at[a] + d - 1;
+          inside[a][d] = v >= 0 && v < kMaxCoord;
+          spread[a][d] = inside[a][d] ? spreadBits(static_cast<std::uint64_t>(v)) << a : 0;
+        }
+      int* nb = &neighbours_[27 * c];
+      for (int dz = 0; dz < 3; ++dz)
+        for (int dy = 0; dy < 3; ++dy)
+          for (int dx = 0; dx < 3; ++dx) {
+            if (!inside[0][dx] || !inside[1][dy] || !inside[2][dz]) continue;
+            const int k = dz * 9 + dy * 3 + dx;
+            nb[k] = k == 13 ? static_cast<int>(c) : findCell(spread[0][dx] | spread[1][dy] | spread[2][dz]);
           }
     }
   }
@@ -228,7 +259,7 @@ class PointGrid {
     }
     cellStart_.push_back(static_cast<int>(n));
     size_t cap = 16;
-    while (cap < 2 * cellKeys_.size()) cap *= 2;
+    while (cap < 4 * cellKeys_.size()) cap *= 2;  // load <= 1/4: a miss (most neighbour cells are empty) probes ~1.4 slots
     mask_ = cap - 1;
     table_.assign(cap, -1);
     for (size_t c = 0; c < cellKeys_.size(); ++c) {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Geometry>
 
+#include "seed/point_grid.h"     // module internals: PointGrid
 #include "seed/seed_internal.h"  // module internals: loopRefineControl
 #include "hatch/core/error.h"
 #include "hatch/geometry/triangle_index.h"
@@ -435,6 +436,32 @@ TEST(LoopRefine, HandBuiltLastLevelEqualsOpenSubdiv) {
     }
   }
   EXPECT_GT(compared, 4);
+}
+
+// The neighbour table's visits (forEachInOctantOf) are those of the direct lookup
+// (forEachInOctant), in the same order, for every point of a cloud with points on cell
+// borders and at the grid's lower corner; anyInOctantOf answers "some visited point
+// passes" and stops at the first one that does.
+TEST(PointGrid, NeighbourTableVisitsAsTheDirectLookupAndAnyStopsAtTheFirst) {
+  detail::BigVector<Vec3> pts;
+  std::uint64_t h = 7;
+  auto next = [&] { return double((h = detail::splitMix64(h)) >> 11) * 0x1.0p-53; };
+  for (int i = 0; i < 3000; ++i) pts.push_back(Vec3(next(), next(), 0.3 * next()));
+  for (int i = 0; i < 200; ++i) pts.push_back(Vec3(0.1 * (i % 10), 0.05 * (i / 10), 0.1));  // on borders
+  detail::PointGrid grid(pts, 0.05);
+  grid.buildNeighbours();
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+    std::vector<int> direct, table;
+    grid.forEachInOctant(pts[i], [&](int j) { direct.push_back(j); });
+    grid.forEachInOctantOf(i, [&](int j) { table.push_back(j); });
+    ASSERT_EQ(direct, table) << "point " << i;
+    ASSERT_FALSE(table.empty());
+    const int want = table[table.size() / 2];
+    int asked = 0;
+    EXPECT_TRUE(grid.anyInOctantOf(i, [&](int j) { return ++asked, j == want; }));
+    EXPECT_EQ(asked, static_cast<int>(std::find(table.begin(), table.end(), want) - table.begin()) + 1);
+    EXPECT_FALSE(grid.anyInOctantOf(i, [&](int j) { return j < 0; }));
+  }
 }
 
 }  // namespace
