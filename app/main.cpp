@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "hatch/batch/job.h"
 #include "hatch/core/error.h"
@@ -20,6 +23,18 @@
 namespace {
 
 constexpr int kExitOk = 0, kExitRuntime = 1, kExitUsage = 2;
+
+// Large blocks from the heap, kept there when freed (up to 1 GB free at its top), instead
+// of glibc's own mmap and munmap of every block over 32 MB: a render allocates and frees
+// its stages' big arrays one after another, and every fresh page costs a fault and the
+// kernel's zeroing (a third of 1M-particle seeding's time, docs/performance.md). Peak
+// memory measured 1% higher; the drawing does not change.
+void keepFreedMemoryForReuse() {
+#ifdef __GLIBC__
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
 
 // Where --plotter NAME and --config NAME are looked up (kind: "plotters" or "presets"):
 // the installed share directory next to the binary (P/bin/hatch -> P/share/hatch/KIND),
@@ -63,6 +78,7 @@ int runSingle(const CliOptions& opt, const std::string& model, const hatch::Rend
 }  // namespace
 
 int main(int argc, char** argv) {
+  keepFreedMemoryForReuse();
   if (argc > 1 && std::string(argv[1]) == "compare") return runCompare(argc - 1, argv + 1);
   CliOptions opt;
   CLI::App app{"hatch: pen-and-ink hatching of 3D triangle models (SVG for plotters, PDF, PNG)"};
