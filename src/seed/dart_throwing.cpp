@@ -76,10 +76,16 @@ class AreaLookup {
     }
     first_[buckets_] = prefix.size();
   }
-  size_t upperBound(double u) const {  // u in [0, total)
+  // The bucket whose edges hold u, and the range of prefix entries to search in it.
+  size_t bucketOf(double u) const {  // u in [0, total)
     size_t b = std::min(buckets_ - 1, static_cast<size_t>(u / total_ * double(buckets_)));
     while (b > 0 && u < edge(b)) --b;  // now edge(b) <= u < edge(b + 1) (or b is the last)
     while (b + 1 < buckets_ && u >= edge(b + 1)) ++b;
+    return b;
+  }
+  const size_t* range(size_t b) const { return &first_[b]; }  // [range[0], range[1])
+  const double* entry(size_t i) const { return &prefix_[i]; }
+  size_t upperBound(double u, size_t b) const {
     return std::upper_bound(prefix_.begin() + first_[b], prefix_.begin() + first_[b + 1], u) - prefix_.begin();
   }
 
@@ -114,13 +120,33 @@ AreaSamples sampleByArea(const TriangleSoup& soup, long count, unsigned seed) {
   const double total = prefix[nt];
   const AreaLookup lookup(prefix);
   const double below = std::nextafter(total, 0.0);  // the largest u
+  // By batches of candidates, each step's memory prefetched for the whole batch before the
+  // step reads it (bucket, prefix entries, triangle, corners: on millions of triangles each
+  // was a cache miss in turn); every candidate is computed as alone, writing its own slot.
+  constexpr long kBatch = 32;
 #pragma omp parallel for schedule(static) if(count >= kMinParallel)
-  for (long j = 0; j < count; ++j) {
-    const double u = std::min(hash01(seed, j, 0) * total, below);
-    const size_t t = std::min<size_t>(nt - 1, lookup.upperBound(u) - 1);
-    const double s = std::sqrt(hash01(seed, j, 1)), v = hash01(seed, j, 2);
-    out.position[j] = (1.0 - s) * corner(t, 0) + (s * (1.0 - v)) * corner(t, 1) + (s * v) * corner(t, 2);
-    out.triangle[j] = static_cast<int>(t);
+  for (long j0 = 0; j0 < count; j0 += kBatch) {
+    const int n = static_cast<int>(std::min(kBatch, count - j0));
+    double u[kBatch];
+    size_t b[kBatch], t[kBatch];
+    for (int k = 0; k < n; ++k) {
+      u[k] = std::min(hash01(seed, j0 + k, 0) * total, below);
+      b[k] = lookup.bucketOf(u[k]);
+      __builtin_prefetch(lookup.range(b[k]));
+    }
+    for (int k = 0; k < n; ++k) __builtin_prefetch(lookup.entry(lookup.range(b[k])[0]));
+    for (int k = 0; k < n; ++k) {
+      t[k] = std::min<size_t>(nt - 1, lookup.upperBound(u[k], b[k]) - 1);
+      __builtin_prefetch(&soup.triangles[t[k]]);
+    }
+    for (int k = 0; k < n; ++k)
+      for (int c = 0; c < 3; ++c) __builtin_prefetch(&corner(t[k], c));
+    for (int k = 0; k < n; ++k) {
+      const long j = j0 + k;
+      const double s = std::sqrt(hash01(seed, j, 1)), v = hash01(seed, j, 2);
+      out.position[j] = (1.0 - s) * corner(t[k], 0) + (s * (1.0 - v)) * corner(t[k], 1) + (s * v) * corner(t[k], 2);
+      out.triangle[j] = static_cast<int>(t[k]);
+    }
   }
   return out;
 }

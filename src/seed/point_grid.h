@@ -259,7 +259,7 @@ class PointGrid {
     }
     cellStart_.push_back(static_cast<int>(n));
     size_t cap = 16;
-    while (cap < 4 * cellKeys_.size()) cap *= 2;  // load <= 1/4: a miss (most neighbour cells are empty) probes ~1.4 slots
+    while (cap < 4 * cellKeys_.size()) cap *= 2;  // load <= 1/4: a miss (most neighbours are empty) is short
     mask_ = cap - 1;
     table_.assign(cap, -1);
     for (size_t c = 0; c < cellKeys_.size(); ++c) {
