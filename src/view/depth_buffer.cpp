@@ -78,18 +78,28 @@ void clipNear(const std::array<Vec3, 3>& v, double nearPlane, std::vector<std::a
   for (int k = 1; k + 1 < n; ++k) out.push_back({poly[0], poly[k], poly[k + 1]});
 }
 
-// Draws one screen triangle into the pixels of the tile [x0, x1) x [y0, y1).
-void rasterize(const ScreenTri& t, int id, bool perspective, int x0, int y0, int x1, int y1, int cols,
-               float* depth, int* tri) {
+// The pixels whose centres lie in a screen triangle's bounding box: columns i0..i1, rows
+// j0..j1 (pixel i's centre is i + 0.5, so minX <= i + 0.5 <= maxX), each clamped to one
+// past the buffer's edges; empty (i0 > i1 or j0 > j1) for most triangles of a fine mesh,
+// and for a triangle with a non-finite coordinate.
+using PixelBox = std::array<int, 4>;  // i0, j0, i1, j1
+
+PixelBox pixelBox(const ScreenTri& t, int cols, int rows) {
+  const double minX = std::min({t[0].x, t[1].x, t[2].x}), maxX = std::max({t[0].x, t[1].x, t[2].x});
+  const double minY = std::min({t[0].y, t[1].y, t[2].y}), maxY = std::max({t[0].y, t[1].y, t[2].y});
+  if (!std::isfinite(minX + maxX + minY + maxY)) return {1, 1, 0, 0};
+  auto at = [](double v, int n) { return static_cast<int>(std::clamp(v, -1.0, double(n))); };
+  return {at(std::ceil(minX - 0.5), cols), at(std::ceil(minY - 0.5), rows), at(std::floor(maxX - 0.5), cols),
+          at(std::floor(maxY - 0.5), rows)};
+}
+
+// Draws one screen triangle, of pixel box `box`, into the pixels of the tile [x0, x1) x [y0, y1).
+void rasterize(const ScreenTri& t, const PixelBox& box, int id, bool perspective, int x0, int y0, int x1, int y1,
+               int cols, float* depth, int* tri) {
   const ScreenVertex &a = t[0], &b = t[1], &c = t[2];
-  const double minX = std::min({a.x, b.x, c.x}), maxX = std::max({a.x, b.x, c.x});
-  const double minY = std::min({a.y, b.y, c.y}), maxY = std::max({a.y, b.y, c.y});
-  // Pixel i's centre is i + 0.5: covered columns satisfy minX <= i + 0.5 <= maxX.
-  const int i0 = static_cast<int>(std::max<double>(x0, std::ceil(minX - 0.5)));
-  const int i1 = static_cast<int>(std::min<double>(x1 - 1, std::floor(maxX - 0.5)));
-  const int j0 = static_cast<int>(std::max<double>(y0, std::ceil(minY - 0.5)));
-  const int j1 = static_cast<int>(std::min<double>(y1 - 1, std::floor(maxY - 0.5)));
-  if (i0 > i1 || j0 > j1) return;  // no pixel centre in the box (most triangles of a fine mesh)
+  const int i0 = std::max(x0, box[0]), i1 = std::min(x1 - 1, box[2]);
+  const int j0 = std::max(y0, box[1]), j1 = std::min(y1 - 1, box[3]);
+  if (i0 > i1 || j0 > j1) return;
   const double area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
   if (!(std::abs(area) > 0) || !std::isfinite(area)) return;
   const double inv = 1.0 / area;
@@ -128,18 +138,19 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   const int nv = static_cast<int>(soup.positions.size());
   const int nt = static_cast<int>(soup.triangles.size());
   const bool clip = !cam.orthographic;
-  BigVector<Vec3> camPos(nv);
   BigVector<char> inFront(nv);
   ScreenScene s;
   s.vertices.resize(nv);
   const Projector proj{cam, ppu};
   const Eigen::Matrix3d r = cam.view.block<3, 3>(0, 0);
   const Vec3 tr = cam.view.block<3, 1>(0, 3);
+  // Camera space, recomputed (the same bits) for the few clipped triangles instead of kept.
+  auto camPos = [&](int v) -> Vec3 { return r * soup.positions[v] + tr; };
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < nv; ++v) {
-    camPos[v] = r * soup.positions[v] + tr;
-    s.vertices[v] = proj(camPos[v]);
-    inFront[v] = !clip || -camPos[v].z() >= cam.nearPlane;
+    const Vec3 c = camPos(v);
+    s.vertices[v] = proj(c);
+    inFront[v] = !clip || -c.z() >= cam.nearPlane;
   }
   // Per triangle: 0 behind the near plane, 1 wholly in front, 2 crossing, 3 bad index.
   BigVector<char> state(nt);
@@ -160,7 +171,7 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
     } else if (state[t] == 2) {
       const Tri& f = soup.triangles[t];
       std::vector<std::array<Vec3, 3>> parts;
-      clipNear({camPos[f[0]], camPos[f[1]], camPos[f[2]]}, cam.nearPlane, parts);
+      clipNear({camPos(f[0]), camPos(f[1]), camPos(f[2])}, cam.nearPlane, parts);
       for (const auto& p : parts) {
         s.pieces.push_back({proj(p[0]), proj(p[1]), proj(p[2])});
         s.pieceTri.push_back(t);
@@ -172,11 +183,13 @@ ScreenScene project(const TriangleSoup& soup, const Camera& cam, double ppu) {
   return s;
 }
 
-// Items overlapping each kTile x kTile tile, in item order (counting sort).
+// Items with a pixel centre in each kTile x kTile tile (by their pixel boxes), in item
+// order (counting sort); an item whose box holds no pixel centre is in no tile.
 struct TileBins {
   int tilesX = 0, tilesY = 0;
   std::vector<int> start;    // per tile, offsets into entries (tiles + 1 values)
   BigVector<int> entries;    // item indices
+  BigVector<PixelBox> pixels;  // per item
 };
 
 template <class ItemFn>
@@ -184,18 +197,15 @@ TileBins binItems(int nItems, const ItemFn& item, int cols, int rows) {
   TileBins bins;
   const int tx = bins.tilesX = (cols + kTile - 1) / kTile;
   const int ty = bins.tilesY = (rows + kTile - 1) / kTile;
+  bins.pixels.resize(nItems);
   BigVector<std::array<int, 4>> box(nItems);  // tile range x0, y0, x1, y1 (inclusive)
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < nItems; ++k) {
-    const ScreenTri t = item(k);
-    auto tileOf = [](double v, int n) {
-      return static_cast<int>(std::clamp(std::floor((v - 0.5) / kTile), -1.0, double(n)));
-    };
-    const double minX = std::min({t[0].x, t[1].x, t[2].x}), maxX = std::max({t[0].x, t[1].x, t[2].x});
-    const double minY = std::min({t[0].y, t[1].y, t[2].y}), maxY = std::max({t[0].y, t[1].y, t[2].y});
-    box[k] = {std::max(0, tileOf(minX, tx)), std::max(0, tileOf(minY, ty)), std::min(tx - 1, tileOf(maxX, tx)),
-              std::min(ty - 1, tileOf(maxY, ty))};
-    if (!std::isfinite(minX + maxX + minY + maxY)) box[k] = {1, 1, 0, 0};
+    const PixelBox p = bins.pixels[k] = pixelBox(item(k), cols, rows);
+    const int i0 = std::max(0, p[0]), j0 = std::max(0, p[1]);
+    const int i1 = std::min(cols - 1, p[2]), j1 = std::min(rows - 1, p[3]);
+    box[k] = i0 > i1 || j0 > j1 ? std::array<int, 4>{1, 1, 0, 0}
+                                : std::array<int, 4>{i0 / kTile, j0 / kTile, i1 / kTile, j1 / kTile};
   }
   // Counted and filled by contiguous chunks of items, one per thread: chunk c's items go
   // after those of chunks < c in every tile, so each tile lists its items in item order
@@ -263,8 +273,8 @@ DepthBuffer::DepthBuffer(const TriangleSoup& soup, const Camera& camera, double 
     const int x0 = (tile % tilesX) * kTile, y0 = (tile / tilesX) * kTile;
     const int x1 = std::min(cols_, x0 + kTile), y1 = std::min(rows_, y0 + kTile);
     for (int e = start[tile]; e < start[tile + 1]; ++e)
-      rasterize(item(entries[e]), itemTri(entries[e]), perspective, x0, y0, x1, y1, cols_, depth_.data(),
-                triangle_.data());
+      rasterize(item(entries[e]), bins.pixels[entries[e]], itemTri(entries[e]), perspective, x0, y0, x1, y1, cols_,
+                depth_.data(), triangle_.data());
   }
 }
 
