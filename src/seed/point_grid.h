@@ -174,10 +174,13 @@ class PointGrid {
   // For every non-empty cell, the indices of the 27 cells around it (-1 if empty),
   // z-major; needed by forEachInOctantOf.
   void buildNeighbours() {
-    neighbours_.assign(size_t(27) * cellKeys_.size(), -1);
-#pragma omp parallel for schedule(static) if(static_cast<long>(cellKeys_.size()) >= kMinParallel)
-    for (long c = 0; c < static_cast<long>(cellKeys_.size()); ++c) {
-      // Each axis's three spread coordinates once (mortonKey is their OR); the cell itself is c.
+    const long nc = static_cast<long>(cellKeys_.size());
+    neighbours_.assign(size_t(27) * nc, -1);
+    // The 13 neighbours past the cell in z-major order by lookup (each axis's three spread
+    // coordinates once; mortonKey is their OR), the cell itself without one; then each found
+    // pair fills the other cell's mirror entry (26 - k), which only that pair writes.
+#pragma omp parallel for schedule(static) if(nc >= kMinParallel)
+    for (long c = 0; c < nc; ++c) {
       const Eigen::Matrix<std::int64_t, 3, 1> at = cellCoord(c);
       std::uint64_t spread[3][3];
       bool inside[3][3];
@@ -188,14 +191,19 @@ class PointGrid {
           spread[a][d] = inside[a][d] ? spreadBits(static_cast<std::uint64_t>(v)) << a : 0;
         }
       int* nb = &neighbours_[27 * c];
-      for (int dz = 0; dz < 3; ++dz)
-        for (int dy = 0; dy < 3; ++dy)
-          for (int dx = 0; dx < 3; ++dx) {
-            if (!inside[0][dx] || !inside[1][dy] || !inside[2][dz]) continue;
-            const int k = dz * 9 + dy * 3 + dx;
-            nb[k] = k == 13 ? static_cast<int>(c) : findCell(spread[0][dx] | spread[1][dy] | spread[2][dz]);
-          }
+      nb[13] = static_cast<int>(c);
+      for (int k = 14; k < 27; ++k) {
+        const int dz = k / 9, dy = k / 3 % 3, dx = k % 3;
+        if (inside[0][dx] && inside[1][dy] && inside[2][dz])
+          nb[k] = findCell(spread[0][dx] | spread[1][dy] | spread[2][dz]);
+      }
     }
+#pragma omp parallel for schedule(static) if(nc >= kMinParallel)
+    for (long c = 0; c < nc; ++c)
+      for (int k = 14; k < 27; ++k) {
+        const int n = neighbours_[27 * c + k];
+        if (n >= 0) neighbours_[size_t(27) * n + 26 - k] = static_cast<int>(c);
+      }
   }
 
   // Calls f(j) for every point j in the (2k+1)^3 cells around q's cell (k >= 1 covers
