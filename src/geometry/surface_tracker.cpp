@@ -40,7 +40,7 @@ struct SurfaceTracker::Impl {
   detail::BigVector<Vec3> anchor_;      // where slot i's list was built
   detail::BigVector<double> valid2_;    // squared distance from anchor within which the list is exact
   detail::BigVector<int> triangles_;    // kCapacity per slot, nearest first
-  detail::BigVector<double> distance_;  // their distances from the anchor
+  detail::BigVector<float> distance_;   // their distances from the anchor, rounded down (floatBelow)
   std::vector<std::uint8_t> count_;   // list length per slot (0: no list)
   std::vector<std::uint8_t> backoff_; // queries to answer with the BVH before trying a list again
   std::vector<std::int32_t> builds_;  // per slot, summed by rebuilds()
@@ -63,7 +63,7 @@ SurfaceTracker::Impl::Impl(const TriangleIndex& surface, double reach, size_t po
       anchor_(points, Vec3::Zero()),
       valid2_(points, -1.0),
       triangles_(points * kCapacity, -1),
-      distance_(points * kCapacity, 0.0),
+      distance_(points * kCapacity, 0.0f),
       count_(points, 0),
       backoff_(points, 0),
       builds_(points, 0),
@@ -115,7 +115,7 @@ SurfacePoint SurfaceTracker::Impl::rebuild(size_t i, const Vec3& p, int hint) {
   int* list = triangles_.data() + i * kCapacity;
   for (size_t m = 0; m < k; ++m) {
     list[m] = found[m].second;
-    distance_[i * kCapacity + m] = found[m].first;
+    distance_[i * kCapacity + m] = detail::floatBelow(found[m].first);
   }
   if (k == 0) {  // a non-finite point, or more than kCapacity triangles tied at the nearest distance
     count_[i] = 0;

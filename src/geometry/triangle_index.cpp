@@ -142,7 +142,7 @@ struct TriangleIndex::Impl {
   void traverse(const Vec3& p, const double& bound, Visit&& visitLeaf) const;
   SurfacePoint query(const Vec3& p, int hint) const;
   void near(const Vec3& p, double radius, size_t limit, std::vector<std::pair<double, int>>& out) const;
-  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const double* from, double moved,
+  SurfacePoint closestAmong(const Vec3& p, const int* ids, int count, const float* from, double moved,
                             int first) const;
   template <class Query>
   bool measure(Query& c, int t) const;  // c.consider(triangle t) if t is one; whether it was
@@ -469,7 +469,7 @@ void TriangleIndex::Impl::near(const Vec3& p, double radius, size_t limit,
   std::sort(out.begin(), out.end());
 }
 
-SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const double* from,
+SurfacePoint TriangleIndex::Impl::closestAmong(const Vec3& p, const int* ids, int count, const float* from,
                                                double moved, int first) const {
   Closest c(p, sceneScale, leafNormal.data());
   // from[k] beyond this: no closer triangle follows.
@@ -528,7 +528,7 @@ void TriangleIndex::near(const Vec3& p, double radius, std::vector<std::pair<dou
   impl_->near(p, radius, limit, out);
 }
 SurfacePoint detail::TriangleIndexAccess::closestAmong(const TriangleIndex& index, const Vec3& p, const int* ids,
-                                                      int count, const double* from, double moved, int first) {
+                                                      int count, const float* from, double moved, int first) {
   return index.impl_->closestAmong(p, ids, count, from, moved, first);
 }
 

@@ -233,7 +233,7 @@ ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet 
   if (r.sloshing)
     logWarn(log, "the flow sloshed from step " + std::to_string(r.sloshingStep) +
                      " on: fewer --steps give hatching that follows the view");
-  return solver.particles();
+  return std::move(solver).takeParticles();
 }
 
 Json inputJson(const TriangleSoup& soup, const LoadReport& r) {

@@ -126,6 +126,9 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   // Spacing from the seeder, else the square root of the area per particle.
   spacing = p.spacing > 0.0 ? p.spacing : (n > 0 ? std::sqrt(area / n) : 1.0);
   kernel = Kernel(params.kernel, params.smoothing * spacing, kKernelDimension);
+  // The caller's copy is not read again: freed before the run's buffers are taken (100 MB at
+  // 1M particles); particles() fills `out` afresh.
+  p = ParticleSet();
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
   if (n > 0) { lo = hi = s.position[0]; }
   for (const Vec3& x : s.position) { lo = lo.cwiseMin(x); hi = hi.cwiseMax(x); }
@@ -141,7 +144,6 @@ SphSolver::Impl::Impl(ParticleSet p, const TriangleIndex& surf, const SphParams&
   collide(s, *tracker);
   pairs.slotOf = pairSlots(s.position, kBlockSpan * kernel.h());  // compact blocks for the pair loops
   equationOfState(s, report.soundSpeed, params.rho0);
-  out = std::move(p);  // its arrays (already touched) receive the results: no fresh pages
 }
 
 void SphSolver::Impl::chooseTimeStep() {
@@ -352,6 +354,20 @@ const ParticleSet& SphSolver::particles() const {
   o.smoothingLength = m.kernel.h();
   m.dirty = false;
   return o;
+}
+
+ParticleSet SphSolver::takeParticles() && {
+  Impl& m = *impl_;
+  // The run's buffers go first, so the output's arrays take their place (the peak at 1M particles).
+  m.tracker.reset();
+  m.neighbours = NeighbourList();
+  m.pairs = PairWorkspace();
+  m.builtAt = std::vector<Vec3>();
+  m.drhoDt = std::vector<double>();
+  m.cosines = std::vector<double>();
+  m.accel = std::vector<Vec3>();
+  particles();
+  return std::move(m.out);
 }
 
 SphReport SphSolver::report() const { return impl_->report; }

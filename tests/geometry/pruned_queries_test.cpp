@@ -98,6 +98,18 @@ TriangleSoup sliverSoup() {
 // Every query over the mesh suite plus slivers: closest(), closestAmong() in three orders
 // with three kinds of `first`, closestAmong() with `from` distances of a nearby point, and
 // near() at radii equal to distances that occur, all against brute force.
+// The tracker keeps its lists' distances as floats: each the largest float not above it.
+TEST(PrunedQueries, FloatBelowIsTheLargestFloatNotAbove) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> exponent(-30.0, 30.0);
+  for (int i = 0; i < 100000; ++i) {
+    const double d = i == 0 ? 0.0 : i == 1 ? 1.0 : std::pow(2.0, exponent(rng));
+    const float f = detail::floatBelow(d);
+    ASSERT_LE(static_cast<double>(f), d) << d;
+    ASSERT_GT(static_cast<double>(std::nextafter(f, std::numeric_limits<float>::infinity())), d) << d;
+  }
+}
+
 TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
   std::vector<test::NamedMesh> meshes = test::meshSuite();
   meshes.push_back({"slivers", sliverSoup(), false});
@@ -141,8 +153,8 @@ TEST(PrunedQueries, AgreeWithBruteForceOverTheMeshSuiteAndSlivers) {
         if (std::sqrt(from2[t]) <= reach) byA.push_back({std::sqrt(from2[t]), t});
       std::sort(byA.begin(), byA.end());
       std::vector<int> listA;
-      std::vector<double> distA;
-      for (const auto& [d, t] : byA) listA.push_back(t), distA.push_back(d);
+      std::vector<float> distA;  // kept as the tracker keeps them
+      for (const auto& [d, t] : byA) listA.push_back(t), distA.push_back(detail::floatBelow(d));
       for (int first : {-1, want.triangle, outside})
         check(detail::closestAmong(index, p, listA.data(), static_cast<int>(listA.size()), distA.data(), moved, first),
               "closestAmong(from)");

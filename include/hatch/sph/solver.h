@@ -70,6 +70,9 @@ class SphSolver {
   // The current particles in the caller's order (the solver works in Hilbert-curve order and
   // scatters back lazily: do not call concurrently with step()). velocity is v_tan.
   const ParticleSet& particles() const;
+  // The same particles moved out, for the last read without a copy (at 1M particles a
+  // copy is 200 MB on top of the solver's buffers); only destruction may follow.
+  ParticleSet takeParticles() &&;
   SphReport report() const;
 
  private:
