@@ -88,10 +88,11 @@ void defineSolverOptions(CLI::App& app, CliOptions& o) {
   app.add_option("--particles", s.particles, "Target particle count (particles)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--levels", s.levels, "Force this many Loop subdivision levels (negative: from --particles)")
+  app.add_option("--levels", s.levels, "--seeding loop: force this many Loop subdivision levels (negative: from --particles)")
       ->capture_default_str();
   app.add_option("--seeding", o.seeding,
-                 "Particle seeding: uniform (Loop + Poisson-disk thinning) or loop (the paper's refined vertices)")
+                 "Particle seeding: uniform (drawn by area on the input's triangles, Poisson-disk thinning) or loop "
+                 "(the paper: every vertex of the Loop-refined mesh)")
       ->check(CLI::IsMember({"uniform", "loop"}))
       ->capture_default_str();
   app.add_option("--seed", s.seed, "Random seed for the seeding (an integer)")->capture_default_str();
