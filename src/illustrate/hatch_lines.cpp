@@ -42,11 +42,6 @@ constexpr double kStagger = 0.05;
 // lines (the smooth map's cross family at d = 0 asks 1.98). A family that makes up for the
 // lighter ones' shortfall (wantedCoverage) goes no denser.
 constexpr double kDensestSpacing = 2.0;
-// The scale the page's ink is measured at (PageInk), mm: the referee's tone blur, the
-// smallest at which lines read as tone.
-constexpr double kSeenBlurMm = 1.0;
-// PageInk cell, mm: a few cells per blur sigma.
-constexpr double kInkCellMm = 0.5;
 // The first family's spacing measured on the page (LineHatcher::probeFamily): the strips
 // its probe's lines stand for are seen at this blur, mm (wider than the light tones' d_sep,
 // so the strips' coverage reads as their spacing, not as the lines), and the measured gain

@@ -13,6 +13,12 @@
 
 namespace hatch::detail {
 
+// The scale the page's ink is measured at, mm: the referee's tone blur, the smallest at
+// which lines read as tone.
+inline constexpr double kSeenBlurMm = 1.0;
+// The raster's cell, mm: a few cells per blur sigma.
+inline constexpr double kInkCellMm = 0.5;
+
 class PageInk {
  public:
   // Cells of `cell` drawing units over width x height; `blur`: the Gaussian sigma the ink is

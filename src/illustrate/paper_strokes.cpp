@@ -10,6 +10,7 @@
 
 #include "hatch/geometry/triangle_index.h"
 #include "hatch/illustrate/tone.h"
+#include "page_ink.h"
 
 namespace hatch::detail {
 namespace {
@@ -64,6 +65,9 @@ std::uint64_t hilbertIndex2(std::uint32_t x, std::uint32_t y) {
 struct Wanted {
   Vec2 xy = Vec2::Zero();
   double segments[3] = {0, 0, 0};  // wantedSegments per family, 0 where it is not drawn
+  double area = 0.0;               // drawingAreaPerParticle
+  double tone = 0.0;               // the map's tone there, 1 - prod (1 - c_j)
+  int families = 0;                // familiesAt: the newest is families - 1 (0-based)
 };
 
 // Which particles draw each family where fewer than one segment per particle is wanted:
@@ -150,9 +154,15 @@ Wanted wantedAt(const IllustrationContext& ctx, size_t i) {
   const Tone tone = ctx.tone(p, f.normal);
   if (f.coherence <= 0.0 || tone.level == ToneLevel::Silhouette || !ctx.visibility.visible(p, tone.view)) return w;
   w.xy = ctx.camera.toDrawing(p).head<2>();
-  const double area = drawingAreaPerParticle(ctx, p, f.normal);
-  for (int j = 1; j <= familiesAt(ctx.toneMap, tone.light); ++j)
-    w.segments[j - 1] = wantedSegments(ctx, ctx.coverage(tone.light, j), area);
+  w.area = drawingAreaPerParticle(ctx, p, f.normal);
+  w.families = familiesAt(ctx.toneMap, tone.light);
+  double paper = 1.0;
+  for (int j = 1; j <= w.families; ++j) {
+    const double c = ctx.coverage(tone.light, j);
+    w.segments[j - 1] = wantedSegments(ctx, c, w.area);
+    paper *= 1.0 - c;
+  }
+  w.tone = 1.0 - paper;
   return w;
 }
 
@@ -180,36 +190,93 @@ ParticleStrokes particleStrokes(const IllustrationContext& ctx, size_t i, const 
   return r;
 }
 
+// What the first pass drew short of the target at each particle, measured on the page: the
+// hatch, cross and silhouette strokes' ink blurred kSeenBlurMm over the model (PageInk), A;
+// where A lacks more than one segment's grain of T (the map's tone there), the particle's
+// newest family adds c = (T - A) / (1 - A), so that with the paper A left it reaches T, as
+// independent layers do. Where the fluid left gaps, segments overlap (clumps, crowded rims)
+// or are cut (at the silhouette, on thin parts), the ink falls short of the share the
+// segments were counted for; ink over the target elsewhere stays (strokes are only added),
+// and the grain keeps the dither's own unevenness (a particle between drawn neighbours)
+// from being topped up, which would darken every light tone (a uniform 0.1 read 0.128).
+std::vector<Wanted> shortfall(const IllustrationContext& ctx, const std::vector<Wanted>& want,
+                              const Illustration& out) {
+  PageInk ink(ctx.camera.width, ctx.camera.height, ctx.mm(kInkCellMm), ctx.mm(kSeenBlurMm), ctx.depth);
+  const double pen = ctx.mm(ctx.params.penWidth);
+  for (const Layer* layer : {&out.hatch, &out.cross, &out.silhouette})
+    for (const Stroke& stroke : layer->strokes) ink.add(stroke, pen);
+  ink.settle();
+  // One segment's ink at its centre, seen at the blur: the dither's own grain. A particle
+  // whose page lacks less than that is where the first pass's choice put its neighbours'
+  // segments, not short.
+  const double sigma = ctx.mm(kSeenBlurMm), length = ctx.mm(ctx.params.segmentLength);
+  const double grain = pen / (sigma * std::sqrt(2.0 * M_PI)) * std::erf(length / (2.0 * std::sqrt(2.0) * sigma));
+  std::vector<Wanted> extra(want.size());
+  for (size_t i = 0; i < want.size(); ++i) {
+    const Wanted& w = want[i];
+    if (w.families == 0) continue;
+    const double a = ink.at(w.xy);
+    if (!(a < w.tone - grain)) continue;
+    extra[i].xy = w.xy;
+    extra[i].segments[w.families - 1] = wantedSegments(ctx, (w.tone - a) / (1.0 - a), w.area);
+  }
+  return extra;
+}
+
+// Each particle's strokes at the chosen scales (in parallel); particles with no scale
+// at all are skipped when `chosenOnly` (a later pass: no silhouette strokes again).
+std::vector<ParticleStrokes> drawParticles(const IllustrationContext& ctx,
+                                           const std::vector<std::array<double, 3>>& scale, bool chosenOnly) {
+  const long n = static_cast<long>(scale.size());
+  std::vector<ParticleStrokes> per(static_cast<size_t>(n));
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(i);
+    if (chosenOnly && !(scale[k][0] > 0.0 || scale[k][1] > 0.0 || scale[k][2] > 0.0)) continue;
+    per[k] = particleStrokes(ctx, k, scale[k]);
+  }
+  return per;
+}
+
+// Emits the segments in particle order (deterministic).
+void emitSegments(const IllustrationContext& ctx, const std::vector<ParticleStrokes>& per, Illustration& out) {
+  Layer* layers[3] = {&out.hatch, &out.cross, &out.silhouette};
+  for (const ParticleStrokes& r : per)
+    for (const Segment& s : r.segments) emitStroke(*layers[s.layer], s.points, s.layer == 2, false, ctx.params);
+}
+
 }  // namespace
 
+// Two passes: every particle's share of the map's tone (stratifiedChoice), then what the
+// page still lacks of the target, measured (shortfall), by the particles' newest family.
 void drawPaperStrokes(const IllustrationContext& ctx, Illustration& out) {
   const long n = static_cast<long>(ctx.particles.size());
   std::vector<Wanted> want(static_cast<size_t>(n));
 #pragma omp parallel for schedule(dynamic, 256)
   for (long i = 0; i < n; ++i) want[static_cast<size_t>(i)] = wantedAt(ctx, static_cast<size_t>(i));
-  const std::vector<std::array<double, 3>> scale = stratifiedChoice(ctx, want);  // sequential: thread-independent
-  std::vector<ParticleStrokes> per(static_cast<size_t>(n));
-#pragma omp parallel for schedule(dynamic, 256)
-  for (long i = 0; i < n; ++i) {
-    const size_t k = static_cast<size_t>(i);
-    per[k] = particleStrokes(ctx, k, scale[k]);
-  }
-  // Gather in particle order (deterministic).
+  const std::vector<ParticleStrokes> per = drawParticles(ctx, stratifiedChoice(ctx, want), false);
+  emitSegments(ctx, per, out);
+  const std::vector<ParticleStrokes> more = drawParticles(ctx, stratifiedChoice(ctx, shortfall(ctx, want, out)), true);
+  emitSegments(ctx, more, out);
+  // Counts per particle (the first pass classifies every particle).
   long levels[kToneLevels] = {0, 0, 0, 0};
-  long hidden = 0, undefined = 0, cut = 0;
-  Layer* layers[3] = {&out.hatch, &out.cross, &out.silhouette};
+  long hidden = 0, undefined = 0, cut = 0, topped = 0;
   for (const ParticleStrokes& r : per) {
     if (r.level < 0) { ++hidden; continue; }
     ++levels[r.level];
     undefined += r.undefined ? 1 : 0;
     cut += r.cut;
-    for (const Segment& s : r.segments) emitStroke(*layers[s.layer], s.points, s.layer == 2, false, ctx.params);
+  }
+  for (const ParticleStrokes& r : more) {
+    cut += r.cut;
+    topped += r.segments.empty() ? 0 : 1;
   }
   Json counts = Json::object();
   for (int l = 0; l < kToneLevels; ++l) counts[toneLevelName(static_cast<ToneLevel>(l))] = levels[l];
   counts["hidden"] = hidden;
   counts["undefined_field"] = undefined;
   out.stats["particles"] = counts;
+  out.stats["topped_up"] = topped;
   out.stats["samples_cut"] = cut;
 }
 

@@ -1,4 +1,4 @@
-// The lines style's tone response: the ink seen from afar follows the target tone over the
+// The tone response of both styles: the ink seen from afar follows the target tone over the
 // whole range, light tenths and dark ones, on shapes with wide and thin dark regions.
 
 #include <gtest/gtest.h>
@@ -10,6 +10,9 @@
 #include <utility>
 
 #include "hatch/illustrate/illustrate.h"
+#include "hatch/mesh/load.h"
+#include "hatch/seed/seed.h"
+#include "hatch/sph/solver.h"
 #include "mesh_suite.h"
 #include "scene.h"
 
@@ -167,6 +170,45 @@ TEST(ToneResponse, LinesLightTenthsFollowTheTargetAtTwoViewAngles) {
       EXPECT_GE(light, 2);
     }
   }
+}
+
+// The paper style counts each particle's segments for the share of the page its spacing
+// gives it; where the fluid has moved the particles into clumps and gaps, segments overlap
+// in the clumps and the gaps stay light, so the midtones fell short (here, per tenth of the
+// target 0.25 / 0.34 / 0.42 / 0.44: ink 0.23 / 0.30 / 0.37 / 0.39, 7-12% under).
+// What the page still lacks of the target, beyond one segment's grain, is measured and
+// added (paper_strokes.cpp, shortfall): on spot through the real pipeline (seedParticles
+// -> SphSolver), each tenth of the target with enough pixels gets ink rising with it, the
+// midtones within kTolerance of it (measured: 3-7% under).
+TEST(ToneResponse, PaperMidtonesFollowTheTargetAfterTheFluid) {
+  constexpr double kTolerance = 0.09;  // relative
+  constexpr long kMinPixels = 400;
+  const std::string path = test::dataPath("spot.obj");
+  if (path.empty()) GTEST_SKIP() << "data/spot.obj missing";
+  test::Scene scene = test::makeScene(loadMesh(path), CameraParams{}, 100);
+  SeedParams seed;
+  seed.particles = 15000;
+  SphParams sph;
+  sph.gravityDirection = scene.camera.forward;
+  SphSolver solver(seedParticles(scene.soup, *scene.index, seed), *scene.index, sph);
+  solver.run();
+  scene.particles = solver.particles();
+  IllustrationParams p = test::defaultParams(StrokeStyle::Paper);
+  p.toneMap = toneMapFor(p);
+  const Tenths t = tenthsOf(scene, p);
+  const int border = static_cast<int>(10.0 * targetTone(*p.toneMap, p.theta1));  // the highlight's edge
+  double last = -1.0;
+  int midtones = 0;
+  for (int b = border + 1; b < 10; ++b) {
+    if (t.count[b] < kMinPixels) continue;
+    std::printf("[ paper tone ] spot target %.3f ink %.3f (%ld px)\n", t.target[b], t.ink[b], t.count[b]);
+    EXPECT_GT(t.ink[b], last) << "tenth " << b;
+    last = t.ink[b];
+    if (t.target[b] >= 0.45) continue;  // the rims: the blur mixes them with the lighter inside
+    EXPECT_NEAR(t.ink[b], t.target[b], kTolerance * t.target[b]) << "tenth " << b;
+    ++midtones;
+  }
+  EXPECT_GE(midtones, 2);
 }
 
 }  // namespace
