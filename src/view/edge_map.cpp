@@ -64,33 +64,50 @@ EdgeMap buildEdgeMap(const TriangleSoup& mesh, const std::vector<char>& usable) 
   EdgeMap map;
   const int nt = static_cast<int>(mesh.triangles.size());
   const int nv = std::max(1, static_cast<int>(mesh.positions.size()));
-  std::vector<Side> all;
-  all.reserve(static_cast<size_t>(3) * nt);
+  // The sides of the usable triangles bucketed by their lower vertex (counting sort), in
+  // triangle order inside a bucket, each beside its upper vertex.
+  struct Entry {
+    int upper;
+    Side side;
+  };
+  std::vector<int> start(static_cast<size_t>(nv) + 1, 0);
+  for (int t = 0; t < nt; ++t)
+    if (usable[t])
+      for (int k = 0; k < 3; ++k) ++start[std::min(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]) + 1];
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<Entry> bucket(start[nv]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
   for (int t = 0; t < nt; ++t) {
     if (!usable[t]) continue;
     const Tri& f = mesh.triangles[t];
-    for (int k = 0; k < 3; ++k) all.push_back({t, f[k], f[(k + 1) % 3]});
-  }
-  std::vector<int> order;
-  auto key = [&](int s) { return std::min(all[s].from, all[s].to); };
-  std::vector<int> start = bucketSort(static_cast<int>(all.size()), nv, key, order);
-  auto other = [&](int s) { return std::max(all[s].from, all[s].to); };
-#pragma omp parallel for schedule(dynamic, 256)
-  for (int v = 0; v < nv; ++v)
-    std::sort(order.begin() + start[v], order.begin() + start[v + 1], [&](int x, int y) {
-      return std::make_pair(other(x), all[x].tri) < std::make_pair(other(y), all[y].tri);
-    });
-  map.sides.reserve(all.size());
-  for (int v = 0; v < nv; ++v) {
-    auto lo = order.begin() + start[v], hi = order.begin() + start[v + 1];
-    for (auto it = lo; it != hi; ++it) {
-      const int b = other(*it);
-      if (map.edges.empty() || map.edges.back().a != v || map.edges.back().b != b)
-        map.edges.push_back({v, b, static_cast<int>(map.sides.size()), 0});
-      map.sides.push_back(all[*it]);
-      ++map.edges.back().count;
+    for (int k = 0; k < 3; ++k) {
+      const int a = f[k], b = f[(k + 1) % 3];
+      bucket[fill[std::min(a, b)]++] = {std::max(a, b), {t, a, b}};
     }
   }
+  // Inside a bucket by (upper vertex, triangle): a stable sort by the upper vertex, since the
+  // sides come in triangle order (and one triangle has one side per vertex pair).
+  auto byUpper = [](const Entry& x, const Entry& y) { return x.upper < y.upper; };
+#pragma omp parallel for schedule(dynamic, 256)
+  for (int v = 0; v < nv; ++v) {
+    Entry* lo = bucket.data() + start[v];
+    Entry* hi = bucket.data() + start[v + 1];
+    if (hi - lo > 32) {
+      std::stable_sort(lo, hi, byUpper);
+      continue;
+    }
+    for (Entry* i = lo + 1; i < hi; ++i)  // insertion sort: a few sides a vertex
+      for (Entry* j = i; j > lo && byUpper(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+  }
+  // Edges: the runs of one upper vertex in each bucket.
+  map.sides.resize(bucket.size());
+  for (int v = 0; v < nv; ++v)
+    for (int i = start[v]; i < start[v + 1]; ++i) {
+      const int b = bucket[i].upper;
+      if (i == start[v] || bucket[i - 1].upper != b) map.edges.push_back({v, b, i, 0});
+      map.sides[i] = bucket[i].side;
+      ++map.edges.back().count;
+    }
   return map;
 }
 
