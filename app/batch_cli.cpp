@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -156,33 +157,43 @@ int runBatch(const CliOptions& opt, const hatch::RenderParams& params, Console& 
   int workers = opt.batch.jobs > 0 ? opt.batch.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   hatch::BatchRunner runner(std::move(jobs), params, out, workers, opt.batch.skipExisting);
 
-  // SIGINT/SIGTERM are taken by one thread: it stops the writes, records what finished, exits
+  // SIGINT/SIGTERM are taken by one thread: it stops the writes, records what finished, exits.
+  // Whichever of it and this thread takes `ending` first ends the run, and never lets go: the
+  // other then waits for the exit, so a run stopped while a write was under way is never ended
+  // as finished (exit 0), and the watcher never touches `runner` once this function returned.
+  // (Never destroyed: the watcher may still be waiting on it while the process exits; one
+  // runBatch a process.)
+  static std::mutex& ending = *new std::mutex;
   sigset_t stopSignals;
   sigemptyset(&stopSignals);
   sigaddset(&stopSignals, SIGINT);
   sigaddset(&stopSignals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &stopSignals, nullptr);
-  std::mutex ending;
-  std::thread watcher([&] {
+  std::thread watcher([&, stopSignals] {
     int sig = 0;
     if (sigwait(&stopSignals, &sig) != 0) return;
+    ending.lock();
     runner.stop();
-    std::lock_guard lock(ending);
     finish(opt, runner, console, sig == SIGINT ? "interrupted" : "terminated");
     std::_Exit(128 + sig);
   });
   watcher.detach();
 
   int done = 0, total = static_cast<int>(runner.jobs().size());
-  runner.run(&console, [&](const hatch::BatchEvent& e) {
-    const hatch::ModelJob& job = runner.jobs()[e.job];
-    if (e.results) {
-      ++done;
-      for (const hatch::ViewResult& r : *e.results)
-        if (r.status == hatch::JobStatus::Failed) console.error(r.error);
-    }
-    console.progress(done, total, fs::path(job.input).filename().string(), e.results ? "done" : e.stage);
-  });
-  std::lock_guard lock(ending);
+  try {
+    runner.run(&console, [&](const hatch::BatchEvent& e) {
+      const hatch::ModelJob& job = runner.jobs()[e.job];
+      if (e.results) {
+        ++done;
+        for (const hatch::ViewResult& r : *e.results)
+          if (r.status == hatch::JobStatus::Failed) console.error(r.error);
+      }
+      console.progress(done, total, fs::path(job.input).filename().string(), e.results ? "done" : e.stage);
+    });
+  } catch (...) {
+    ending.lock();  // an interrupt from now on finds nothing to end
+    throw;
+  }
+  ending.lock();  // stopped by the watcher: waits here for its exit
   return finish(opt, runner, console, nullptr);
 }

@@ -241,6 +241,7 @@ void expectInterruptRecordsWhatFinished(const std::string& dir, const std::strin
   }
   EXPECT_EQ(svgs, ok);  // every finished view recorded, nothing else written
   EXPECT_NE(slurp(dir + "/err.txt").find("interrupted"), std::string::npos);
+  EXPECT_EQ(count(slurp(dir + "/err.txt"), " rendered, "), 1) << slurp(dir + "/err.txt");  // the run ended once
   expectNoTemporaries(dir);
 }
 
@@ -249,6 +250,17 @@ TEST(Batch, AnInterruptedBatchRecordsWhatFinishedAndLeavesNoPartialFile) {
   fs::create_directories(dir + "/in");
   for (const char* n : {"a", "b", "c", "d", "e", "f"}) fs::copy_file(test::dataPath("spot.obj"), dir + "/in/" + n + ".obj");
   expectInterruptRecordsWhatFinished(dir, dir + "/in", "-j 1 --steps 60", 6);
+}
+
+// The interrupt comes while the drawing's PNG is being written (the SVG, written first, is what
+// the poll waits for): the run waits for that write and still ends as interrupted (exit 130),
+// not as finished by the worker that was writing (it used to win the end of the run, exit 0,
+// or leave it to the watcher on a runner already destroyed: abort).
+TEST(Batch, AnInterruptDuringAWriteStillEndsTheRunAsInterrupted) {
+  std::string dir = test::tempDir("batch");
+  fs::create_directories(dir + "/in");
+  for (const char* n : {"a", "b", "c", "d", "e", "f"}) fs::copy_file(test::dataPath("spot.obj"), dir + "/in/" + n + ".obj");
+  expectInterruptRecordsWhatFinished(dir, dir + "/in", "-j 1 --steps 60 --format svg,png --dpi 400", 6);
 }
 
 TEST(Batch, AnInterruptedTurntableRecordsEveryViewWrittenSideBySide) {
