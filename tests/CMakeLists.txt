@@ -30,6 +30,6 @@ function(hatch_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT ${timeout} ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
-foreach(m core mesh geometry draw plot view seed sph illustrate output compare cli golden fuzz)
+foreach(m core mesh geometry draw plot view seed sph illustrate output batch compare cli golden fuzz)
   add_subdirectory(${m})
 endforeach()

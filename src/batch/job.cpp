@@ -180,6 +180,8 @@ std::vector<ViewResult> runModelJob(const ModelJob& job, const RenderParams& par
         runView(*model, job, job.views[v], viewParams, output, log, hooks,
                 [&](ViewResult r) { results.put(v, std::move(r)); });
       } catch (...) {
+        // Cut short by a shutdown (guardWrite refuses the write): not finished, not recorded
+        if (cancelled()) continue;
         results.put(v, failureOf(std::current_exception(), job.input));
       }
     }

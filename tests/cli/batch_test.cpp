@@ -233,6 +233,7 @@ void expectInterruptRecordsWhatFinished(const std::string& dir, const std::strin
   int ok = count(report, "\"status\": \"ok\"");
   EXPECT_GE(ok, 1);
   EXPECT_LT(ok, views);
+  EXPECT_EQ(count(report, "\"status\": \"failed\""), 0) << report;  // a view cut short is not a failure
   int svgs = 0;
   for (auto& e : fs::directory_iterator(dir + "/out")) {
     if (e.path().extension() != ".svg") continue;

@@ -45,7 +45,8 @@ struct ViewResult {
 struct JobHooks {
   // A stage starts: "load", "view 2/8", "write".
   std::function<void(const std::string& stage)> onStage;
-  // Asked before each view: true stops the job (the views left get no result).
+  // Asked before each view: true stops the job (the views left get no result, nor does a
+  // view that fails once it is true: one whose write guardWrite refused).
   std::function<bool()> cancelled;
   // Every file write runs inside guardWrite(write); a caller that must stop writes
   // (a shutdown) holds them here. Default: the write runs at once.
