@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,17 @@ void validateParams(const RenderParams& params);
 
 using FrameCallback = std::function<void(int, const Drawing&)>;
 
+// An OutlineTopology built once, on first use, by whichever thread asks first.
+class SharedTopology {
+ public:
+  // Builds it from `soup` the first time (thread-safe); true in `built` for that call.
+  const OutlineTopology& get(const TriangleSoup& soup, bool* built = nullptr) const;
+
+ private:
+  mutable std::once_flag once_;
+  mutable std::unique_ptr<const OutlineTopology> topology_;
+};
+
 // The view-independent part of a render: what every view of one model shares.
 struct PreparedModel {
   std::string path;
@@ -74,10 +86,12 @@ struct PreparedModel {
   Json seconds = Json::object();  // wall seconds of "load", "index", "seed"
   Json cpuSeconds = Json::object();  // the same stages' process CPU seconds (all threads)
   std::uint64_t contentHash = 0;  // fnv1a64 of the model file's bytes (provenance)
-  std::shared_ptr<const OutlineTopology> topology;  // the outline's view-independent part ("topology" stage)
+  // The outline's view-independent part (weld, edges, vertex normals): built by the first
+  // view that draws the outline (its "topology" stage), then shared by the others.
+  std::shared_ptr<SharedTopology> topology = std::make_shared<SharedTopology>();
 };
 
-// Loads `modelPath`, indexes it, builds the outline's topology and seeds particles with params.seed (params.camera,
+// Loads `modelPath`, indexes it and seeds particles with params.seed (params.camera,
 // page and illustration are not read). Throws Error on bad input or parameters.
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log = nullptr);
 

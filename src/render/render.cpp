@@ -12,6 +12,7 @@
 #include <ctime>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <memory>
 
 #include "hatch/core/error.h"
@@ -30,12 +31,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Process CPU time (all threads), seconds.
-double processCpuSeconds() {
+// CPU time of the process (all threads) or of the calling thread, seconds.
+double cpuSeconds(clockid_t clock = CLOCK_PROCESS_CPUTIME_ID) {
   timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(clock, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
+double processCpuSeconds() { return cpuSeconds(); }
 
 // Wall and CPU time per stage, in seconds, gathered into the --stats "seconds" and
 // "cpu_seconds" objects (CPU: all threads; on a shared machine it says what a
@@ -51,6 +53,11 @@ class StageTimer {
     cpuSeconds_[stage] = cpu - cpuStart_;
     start_ = now;
     cpuStart_ = cpu;
+  }
+  // A stage timed apart (on another thread): its wall and CPU seconds, laps unchanged.
+  void record(const char* stage, double seconds, double cpu) {
+    seconds_[stage] = seconds;
+    cpuSeconds_[stage] = cpu;
   }
   const Json& seconds() const { return seconds_; }
   const Json& cpuSeconds() const { return cpuSeconds_; }
@@ -201,6 +208,50 @@ Illustration illustrateScene(const RenderParams& p, const Scene& scene, const Pa
                     scene.shadows.get());
 }
 
+// The outline layer of `scene`, and, when this call built the model's topology, that
+// build's wall and CPU seconds (CPU on `clock`).
+struct OutlineResult {
+  Layer layer;
+  double topologySeconds = -1.0, topologyCpu = 0.0;  // < 0: built by an earlier view
+};
+
+OutlineResult drawSceneOutline(const PreparedModel& model, const Scene& scene, const RenderParams& p,
+                               clockid_t clock) {
+  OutlineResult r;
+  OutlineParams op = p.outline;
+  op.width = p.illustration.penWidth * unitsPerMm(p.page);
+  if (!model.topology) {
+    r.layer = drawOutline(model.soup, scene.camera, scene.depth, op);
+    return r;
+  }
+  const auto start = Clock::now();
+  const double cpu = cpuSeconds(clock);
+  bool built = false;
+  const OutlineTopology& topology = model.topology->get(model.soup, &built);
+  if (built) {
+    r.topologySeconds = std::chrono::duration<double>(Clock::now() - start).count();
+    r.topologyCpu = cpuSeconds(clock) - cpu;
+  }
+  r.layer = drawOutline(topology, scene.camera, scene.depth, op);
+  return r;
+}
+
+// The illustrate stage (serial), with the outline drawn beside it on a second thread of
+// one OpenMP thread: the illustration does not read the outline, and the outline does not
+// depend on the thread count. Its topology's seconds, when it built it, are its own.
+Illustration illustrateBesideOutline(const RenderParams& p, const PreparedModel& model, Scene& scene,
+                                     const ParticleSet& particles, StageTimer& timer) {
+  auto outline = std::async(std::launch::async, [&] {
+    omp_set_num_threads(1);
+    return drawSceneOutline(model, scene, p, CLOCK_THREAD_CPUTIME_ID);
+  });
+  Illustration ill = illustrateScene(p, scene, particles);  // on an exception, ~future waits for the outline
+  OutlineResult o = outline.get();
+  scene.outline = std::move(o.layer);
+  if (o.topologySeconds >= 0.0) timer.record("topology", o.topologySeconds, o.topologyCpu);
+  return ill;
+}
+
 // The direction field: the SPH flow (paper section 3.1) or one of the baselines.
 ParticleSet computeField(const RenderParams& p, const Scene& scene, ParticleSet particles, Json& stats, Logger* log,
                          const FrameCallback& onFrame) {
@@ -258,6 +309,16 @@ Json inputJson(const TriangleSoup& soup, const LoadReport& r) {
 
 void validateParams(const RenderParams& params) { validate(params); }
 
+const OutlineTopology& SharedTopology::get(const TriangleSoup& soup, bool* built) const {
+  bool here = false;
+  std::call_once(once_, [&] {
+    topology_ = std::make_unique<const OutlineTopology>(soup);
+    here = true;
+  });
+  if (built) *built = here;
+  return *topology_;
+}
+
 PreparedModel prepareModel(const std::string& modelPath, const RenderParams& params, Logger* log) {
   validate(params);
   useThreads(params.threads);
@@ -284,12 +345,8 @@ PreparedModel prepareModel(const std::string& modelPath, const RenderParams& par
   stats["particles"] = particles.size();
   timer.lap("seed");
 
-  // What the outline needs of the mesh in every view (weld, edges, vertex normals)
-  auto topology = std::make_shared<const OutlineTopology>(soup);
-  timer.lap("topology");
   return PreparedModel{modelPath,        std::move(soup),  std::move(surface),  std::move(particles),
-                       std::move(stats), timer.seconds(),  timer.cpuSeconds(), loaded.contentHash,
-                       std::move(topology)};
+                       std::move(stats), timer.seconds(),  timer.cpuSeconds(), loaded.contentHash};
 }
 
 RenderResult renderView(const PreparedModel& model, const RenderParams& params, Logger* log,
@@ -301,16 +358,23 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   stats = model.stats;
   StageTimer timer(model.seconds, model.cpuSeconds);
 
+  // What the outline needs of the mesh (weld, edges, vertex normals), once per model. With
+  // two threads or more it is built and drawn beside the illustrate stage, which is serial
+  // (not when the solver's frames need the outline).
+  const bool outlineBeside = params.frames == 0 && omp_get_max_threads() > 1;
+  if (!outlineBeside && model.topology) {
+    bool built = false;
+    model.topology->get(model.soup, &built);
+    if (built) timer.lap("topology");
+  }
+
   // Camera, depth buffer, outline layer
   Camera camera = makeCamera(model.soup, params.camera, params.page.width, params.page.height);
   DepthBuffer depth(model.soup, camera, depthPixelsPerUnit(params.page));
-  OutlineParams op = params.outline;
-  op.width = params.illustration.penWidth * unitsPerMm(params.page);
-  Layer outline = model.topology ? drawOutline(*model.topology, camera, depth, op)
-                                 : drawOutline(model.soup, camera, depth, op);
   const std::string modelName = std::filesystem::path(model.path).filename().string();
-  Scene scene{model.soup, camera, std::move(depth), model.surface, std::move(outline),
+  Scene scene{model.soup, camera, std::move(depth), model.surface, Layer(),
               provenance(modelName, model.contentHash, params), nullptr};
+  if (!outlineBeside) scene.outline = drawSceneOutline(model, scene, params, CLOCK_PROCESS_CPUTIME_ID).layer;
   timer.lap("view");
 
   // Cast shadows: the light's shadow map
@@ -324,7 +388,8 @@ RenderResult renderView(const PreparedModel& model, const RenderParams& params, 
   timer.lap("field");
 
   // Fields, tone, visibility, strokes
-  Illustration ill = illustrateScene(params, scene, particles);
+  Illustration ill = outlineBeside ? illustrateBesideOutline(params, model, scene, particles, timer)
+                                   : illustrateScene(params, scene, particles);
   timer.lap("illustrate");
 
   // Order paths, assemble the drawing

@@ -137,7 +137,7 @@ TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
   std::string dir = test::tempDir("cli");
   std::string model = test::dataPath("spot.obj");
   CliRun one = hatch(model + " -o " + dir + "/t1.svg --threads 1 --stats" + kFast, dir);
-  CliRun two = hatch(model + " -o " + dir + "/t2.svg --threads 2" + kFast, dir);
+  CliRun two = hatch(model + " -o " + dir + "/t2.svg --threads 2 --stats" + kFast, dir);  // the outline beside illustrate
   ASSERT_EQ(one.code, 0) << one.err;
   ASSERT_EQ(two.code, 0) << two.err;
   // Everything but the recorded command line must be byte-identical.
@@ -147,6 +147,8 @@ TEST(Cli, OutputDoesNotDependOnThreadsAndStatsIsJson) {
   EXPECT_EQ(one.out.front(), '{');
   for (const char* key : {"\"input\"", "\"particles\"", "\"layers\"", "\"ink\"", "\"travel\"", "\"seconds\""})
     EXPECT_NE(one.out.find(key), std::string::npos) << key;
+  for (const CliRun* run : {&one, &two})  // the outline's topology is timed on either path
+    EXPECT_NE(run->out.find("\"topology\""), std::string::npos) << run->out;
 }
 
 // --tone-map chooses the tonal value map (recorded in the provenance), --tone-out
