@@ -30,14 +30,18 @@ bool LineReader::next(std::string_view& line) {
   return true;
 }
 
+namespace {
+// What separates tokens, in splitTokens and in the OBJ plain-line path alike.
+bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+}  // namespace
+
 void splitTokens(std::string_view line, std::vector<std::string_view>& out) {
   out.clear();
-  auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; };
   size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && isSpace(line[i])) ++i;
+    while (i < line.size() && isBlank(line[i])) ++i;
     size_t start = i;
-    while (i < line.size() && !isSpace(line[i])) ++i;
+    while (i < line.size() && !isBlank(line[i])) ++i;
     if (i > start) out.push_back(line.substr(start, i - start));
   }
 }
@@ -177,7 +181,6 @@ struct PendingIndex {
 // splitting into tokens. Anything else (a comment, a sign, a w coordinate, a relative
 // or malformed index, a value out of float range) returns false with `scan` unchanged,
 // and the line takes the general path, which reads it the same way or reports it.
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 const char* skipBlanks(const char* s, const char* end) {

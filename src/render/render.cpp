@@ -32,12 +32,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // CPU time of the process (all threads) or of the calling thread, seconds.
-double cpuSeconds(clockid_t clock = CLOCK_PROCESS_CPUTIME_ID) {
+double cpuClockSeconds(clockid_t clock = CLOCK_PROCESS_CPUTIME_ID) {
   timespec t{};
   clock_gettime(clock, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
-double processCpuSeconds() { return cpuSeconds(); }
 
 // Wall and CPU time per stage, in seconds, gathered into the --stats "seconds" and
 // "cpu_seconds" objects (CPU: all threads; on a shared machine it says what a
@@ -48,7 +47,7 @@ class StageTimer {
       : seconds_(std::move(seconds)), cpuSeconds_(std::move(cpuSeconds)) {}
   void lap(const char* stage) {
     auto now = Clock::now();
-    const double cpu = processCpuSeconds();
+    const double cpu = cpuClockSeconds();
     seconds_[stage] = std::chrono::duration<double>(now - start_).count();
     cpuSeconds_[stage] = cpu - cpuStart_;
     start_ = now;
@@ -65,7 +64,7 @@ class StageTimer {
  private:
   Json seconds_, cpuSeconds_;
   Clock::time_point start_ = Clock::now();
-  double cpuStart_ = processCpuSeconds();
+  double cpuStart_ = cpuClockSeconds();
 };
 
 // Drawing units per millimetre of paper.
@@ -225,12 +224,12 @@ OutlineResult drawSceneOutline(const PreparedModel& model, const Scene& scene, c
     return r;
   }
   const auto start = Clock::now();
-  const double cpu = cpuSeconds(clock);
+  const double cpu = cpuClockSeconds(clock);
   bool built = false;
   const OutlineTopology& topology = model.topology->get(model.soup, &built);
   if (built) {
     r.topologySeconds = std::chrono::duration<double>(Clock::now() - start).count();
-    r.topologyCpu = cpuSeconds(clock) - cpu;
+    r.topologyCpu = cpuClockSeconds(clock) - cpu;
   }
   r.layer = drawOutline(topology, scene.camera, scene.depth, op);
   return r;

@@ -133,20 +133,10 @@ class PointGrid {
   // on the first call of buildNeighbours(), which must precede this).
   template <class F>
   void forEachInOctantOf(int i, F&& f) const {
-    const int c = cellOf_[i];
-    int off[3];
-    for (int a = 0; a < 3; ++a) {
-      const double u = (points_[i][a] - origin_[a]) / cell_;
-      off[a] = u - std::floor(u) < 0.5 ? 0 : 1;  // first neighbour index along the axis: -1 or 0, plus 1
-    }
-    const int* nb = &neighbours_[size_t(27) * c];
-    for (int dz = 0; dz < 2; ++dz)
-      for (int dy = 0; dy < 2; ++dy)
-        for (int dx = 0; dx < 2; ++dx) {
-          const int n = nb[(off[2] + dz) * 9 + (off[1] + dy) * 3 + off[0] + dx];
-          if (n < 0) continue;
-          for (int k = cellStart_[n]; k < cellStart_[n + 1]; ++k) f(order_[k]);
-        }
+    anyInOctantOf(i, [&](int j) {
+      f(j);
+      return false;
+    });
   }
 
   // True if pred(j) holds for some point j that forEachInOctantOf(i, ...) visits; stops at
@@ -157,7 +147,7 @@ class PointGrid {
     int off[3];
     for (int a = 0; a < 3; ++a) {
       const double u = (points_[i][a] - origin_[a]) / cell_;
-      off[a] = u - std::floor(u) < 0.5 ? 0 : 1;
+      off[a] = u - std::floor(u) < 0.5 ? 0 : 1;  // first neighbour index along the axis: -1 or 0, plus 1
     }
     const int* nb = &neighbours_[size_t(27) * c];
     for (int dz = 0; dz < 2; ++dz)
